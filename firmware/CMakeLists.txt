@@ -1,0 +1,48 @@
+# attsim::firmware — the on-board library: fixed-step RK4 attitude propagator, heap-free.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Eigen is header-only; its CMake package is used when visible, else its include directory.
+find_package(Eigen3 3.3 CONFIG QUIET)
+if(NOT TARGET Eigen3::Eigen)
+  find_path(ATTSIM_EIGEN3_INCLUDE_DIR Eigen/Core
+            PATHS /usr/include/eigen3 /usr/local/include/eigen3 NO_CMAKE_FIND_ROOT_PATH)
+  if(NOT ATTSIM_EIGEN3_INCLUDE_DIR)
+    message(FATAL_ERROR "attsim: Eigen 3 not found (Debian: apt-get install libeigen3-dev)")
+  endif()
+  add_library(Eigen3::Eigen INTERFACE IMPORTED)
+  set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${ATTSIM_EIGEN3_INCLUDE_DIR}")
+endif()
+
+# The warning set and embedded flags applied to every firmware translation unit (library, tests, images).
+set(ATTSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+    -Wdouble-promotion -Wcast-align -Wnull-dereference -Werror)
+set(ATTSIM_WARNINGS "${ATTSIM_WARNINGS}" PARENT_SCOPE)
+set(ATTSIM_EMBEDDED_FLAGS -fno-exceptions -fno-rtti)
+set(ATTSIM_EMBEDDED_FLAGS "${ATTSIM_EMBEDDED_FLAGS}" PARENT_SCOPE)
+set(ATTSIM_FIRMWARE_DEFINITIONS EIGEN_NO_MALLOC EIGEN_NO_IO EIGEN_MPL2_ONLY)
+set(ATTSIM_FIRMWARE_DEFINITIONS "${ATTSIM_FIRMWARE_DEFINITIONS}" PARENT_SCOPE)
+
+add_library(attsim_firmware STATIC src/c_api.cpp src/status.cpp)
+add_library(attsim::firmware ALIAS attsim_firmware)
+set_target_properties(attsim_firmware PROPERTIES EXPORT_NAME firmware OUTPUT_NAME attsim)
+target_compile_features(attsim_firmware PUBLIC cxx_std_17)
+target_include_directories(attsim_firmware PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen)
+target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
+target_compile_options(attsim_firmware PRIVATE
+  $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
+
+install(TARGETS attsim_firmware EXPORT attsimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/attsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT attsimTargets NAMESPACE attsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/attsim)
+configure_package_config_file(attsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/attsimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/attsim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/attsimConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/attsimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/attsimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/attsim)

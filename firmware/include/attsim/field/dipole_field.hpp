@@ -1,0 +1,61 @@
+// attsim/field/dipole_field.hpp — the centred, axis-aligned geomagnetic dipole (MODEL.md §4).
+//
+// In orbital components on a circular orbit of radius R, inclination i, argument of latitude u:
+//   B_O = B_e (R_ref / R)³ · (sin i cos u, cos i, −2 sin i sin u)      [T], axes (X, Y, Z)
+// On a prograde equatorial orbit B_O = B_e (R_ref/R)³ Ŷ is constant in O.
+#pragma once
+
+#include <cmath>
+
+#include "attsim/core/constants.hpp"
+#include "attsim/core/finite.hpp"
+#include "attsim/core/status.hpp"
+#include "attsim/core/types.hpp"
+
+namespace attsim {
+
+template <typename T> struct DipoleFieldParams {
+  T equatorial = Constants<T>::dipole_equatorial_field;         //!< [T] B_e, equatorial surface field
+  T reference_radius = Constants<T>::dipole_reference_radius;   //!< [m] R_ref
+
+  Status validate() const noexcept {
+    if (!is_finite(equatorial) || !is_finite(reference_radius)) return Status::non_finite_parameter;
+    if (!(reference_radius > T(0))) return Status::non_positive_field_radius;
+    return Status::ok;
+  }
+};
+
+/// The dipole evaluated on one orbit: magnitudes and trigonometry of i are computed once at set-up.
+template <typename T> class DipoleField {
+ public:
+  DipoleField() = default;
+
+  /// Precomputes B0 = B_e (R_ref/R)³ and sin i, cos i for the given orbit radius [m] and inclination [rad].
+  DipoleField(const DipoleFieldParams<T>& p, T radius, T inclination) noexcept
+      : b0_(p.equatorial * cube(p.reference_radius / radius)),
+        sin_i_(std::sin(inclination)),
+        cos_i_(std::cos(inclination)),
+        constant_in_orbit_frame_(sin_i_ == T(0) || std::fabs(sin_i_) < Eigen::NumTraits<T>::epsilon()) {}
+
+  /// B_O [T] at argument of latitude u [rad].
+  Vec3<T> orbital(T u) const noexcept {
+    if (constant_in_orbit_frame_) return Vec3<T>(T(0), b0_ * cos_i_, T(0));
+    return Vec3<T>(b0_ * sin_i_ * std::cos(u), b0_ * cos_i_, T(-2) * b0_ * sin_i_ * std::sin(u));
+  }
+
+  /// True when the field does not rotate in O (i = 0 or 180°): the Jacobi integral then exists.
+  bool constant_in_orbit_frame() const noexcept { return constant_in_orbit_frame_; }
+
+  /// Field magnitude scale B0 = B_e (R_ref/R)³ [T].
+  T magnitude_scale() const noexcept { return b0_; }
+
+ private:
+  static T cube(T x) noexcept { return x * x * x; }
+
+  T b0_ = T(0);                          //!< [T] B_e (R_ref/R)³
+  T sin_i_ = T(0);                       //!< [-] sin i
+  T cos_i_ = T(1);                       //!< [-] cos i
+  bool constant_in_orbit_frame_ = true;  //!< sin i == 0 to working precision
+};
+
+}  // namespace attsim

@@ -1,0 +1,135 @@
+// attsim/sim/simulator.hpp — the on-board propagator: validated set-up, fixed-step RK4, telemetry.
+//
+// Usage:   attsim::Simulator<float> sim;            // no allocation, ever
+//          if (sim.init(params) != attsim::Status::ok) { ... }
+//          sim.step(10);                             // ten steps of params.dt
+//          attsim::Vec4<float> q = sim.q_OB();
+// step(n) is all-or-nothing: either n steps are taken, or the state, the time and the tick count are
+// left exactly as they were and the error is returned (and latched: later steps return
+// simulator_faulted until init() is called again).
+#pragma once
+
+#include <cstdint>
+
+#include "attsim/core/status.hpp"
+#include "attsim/core/types.hpp"
+#include "attsim/dynamics/attitude_dynamics.hpp"
+#include "attsim/dynamics/jacobi_integral.hpp"
+#include "attsim/dynamics/torque_set.hpp"
+#include "attsim/integrators/rk4.hpp"
+#include "attsim/math/angles.hpp"
+#include "attsim/sim/simulator_params.hpp"
+#include "attsim/sim/tick_clock.hpp"
+
+namespace attsim {
+
+/// The standard torque set, in telemetry order.
+template <typename T>
+using StandardTorques =
+    TorqueSet<T, GravityGradient<T>, PermanentDipole<T>, InducedMagnetization<T>, AerodynamicDrag<T>>;
+
+/// Per-torque body-axis torques at the current state [N m], in StandardTorques order.
+template <typename T> struct TorqueTelemetry {
+  Vec3<T> gravity_gradient;  //!< [N m]
+  Vec3<T> magnet;            //!< [N m]
+  Vec3<T> shell;             //!< [N m]
+  Vec3<T> aero;              //!< [N m]
+  Vec3<T> total;             //!< [N m] sum of the enabled ones
+};
+
+template <typename T> class Simulator {
+ public:
+  using Dynamics = AttitudeDynamics<T, StandardTorques<T>>;
+
+  static constexpr std::uint32_t max_steps_per_call = 1u << 24;  //!< step(n) refuses larger n
+
+  /// Validates p and sets the simulator up; on error the simulator is left as it was.
+  Status init(const SimulatorParams<T>& p) noexcept {
+    const Status s = validate(p);
+    if (s != Status::ok) return s;
+    Dynamics d;
+    d.inertia = p.inertia;
+    d.inertia_inv = p.inertia.cwiseInverse();
+    d.orbit = p.orbit;
+    d.omega0 = p.orbit.rate();
+    d.field = DipoleField<T>(p.field, p.orbit.radius, p.orbit.inclination);
+    d.torques.models = std::make_tuple(p.gravity_gradient, p.magnet, p.shell, p.aero);
+    const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
+    x_.template head<4>() = q_scaled / q_scaled.norm();
+    x_.template tail<3>() = p.omega_BN_B;
+    sys_ = d;
+    clock_.t0 = p.t0;
+    clock_.dt = p.dt;
+    clock_.ticks = 0;
+    initialised_ = true;
+    faulted_ = false;
+    return Status::ok;
+  }
+
+  /// Advances n steps of dt (all or nothing; see the file comment).
+  Status step(std::uint32_t n = 1) noexcept {
+    if (!initialised_) return Status::not_initialised;
+    if (faulted_) return Status::simulator_faulted;
+    if (n > max_steps_per_call) return Status::step_count_too_large;
+    const StateVector<T> x_start = x_;
+    const std::uint64_t ticks_start = clock_.ticks;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next_);
+      Vec4<T> q = x_next_.template head<4>();
+      q /= q.norm();
+      x_next_.template head<4>() = q;
+      if (!all_finite(x_next_)) {
+        x_ = x_start;
+        clock_.ticks = ticks_start;
+        faulted_ = true;
+        return Status::non_finite_state;
+      }
+      x_ = x_next_;
+      ++clock_.ticks;
+    }
+    return Status::ok;
+  }
+
+  bool initialised() const noexcept { return initialised_; }  //!< init() succeeded
+  bool faulted() const noexcept { return faulted_; }          //!< a step failed since init()
+
+  Vec4<T> q_OB() const noexcept { return x_.template head<4>(); }          //!< [-] attitude of B in O
+  Vec3<T> omega_BN_B() const noexcept { return x_.template tail<3>(); }    //!< [rad/s] absolute rate
+  const StateVector<T>& state() const noexcept { return x_; }             //!< (q_OB, omega_BN_B)
+  T time() const noexcept { return clock_.time(); }                       //!< [s] current time
+  std::uint64_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
+  const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
+
+  Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(q_OB()); }       //!< [-] v_O = C_OB v_B
+  Vec3<T> angles() const noexcept { return angles_from_dcm<T>(C_OB()); }         //!< [rad] (α, β, γ)
+
+  /// omega_BO_B [rad/s], the rate relative to the orbital frame.
+  Vec3<T> omega_BO_B() const noexcept { return sys_.relative_rate(x_, sys_.context(x_, time())); }
+
+  /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral.
+  Status energy(T& out) const noexcept {
+    if (!initialised_) return Status::not_initialised;
+    if (!jacobi_integral_defined(sys_)) return Status::energy_undefined;
+    out = jacobi_integral(sys_, x_, time());
+    return Status::ok;
+  }
+
+  /// Each torque at the current state and time [N m].
+  TorqueTelemetry<T> torques() const noexcept {
+    const TorqueContext<T> c = sys_.context(x_, time());
+    Vec3<T> each[StandardTorques<T>::size];
+    sys_.torques.contributions(c, each);
+    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], sys_.torques.total(c)};
+  }
+
+ private:
+  Dynamics sys_;                               //!< right-hand side with its parameters
+  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffers
+  StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B)
+  StateVector<T> x_next_ = StateVector<T>::Zero();  //!< candidate next state, checked before commit
+  TickClock<T> clock_;                         //!< t = t0 + ticks·dt
+  bool initialised_ = false;                   //!< init() succeeded
+  bool faulted_ = false;                       //!< a step failed
+};
+
+}  // namespace attsim

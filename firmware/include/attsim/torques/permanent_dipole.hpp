@@ -1,0 +1,25 @@
+// attsim/torques/permanent_dipole.hpp — torque of a permanent magnet in the geomagnetic field.
+//
+//   M = m × B_B            [N m], m the dipole moment in body axes [A m^2] (paper 1: I η)
+//   potential: −m · B_B    [J]
+#pragma once
+
+#include "attsim/core/finite.hpp"
+#include "attsim/core/status.hpp"
+#include "attsim/dynamics/torque_context.hpp"
+
+namespace attsim {
+
+template <typename T> struct PermanentDipole {
+  bool enabled = false;                  //!< include this torque
+  Vec3<T> m_B = Vec3<T>::Zero();         //!< [A m^2] dipole moment, body axes
+
+  Vec3<T> torque(const TorqueContext<T>& c) const noexcept { return m_B.cross(c.B_B); }
+
+  T potential(const TorqueContext<T>& c) const noexcept { return -m_B.dot(c.B_B); }
+
+  static constexpr bool magnetic = true;  //!< depends on the field
+  Status validate() const noexcept { return all_finite(m_B) ? Status::ok : Status::non_finite_parameter; }
+};
+
+}  // namespace attsim

@@ -1,0 +1,33 @@
+# tests/firmware — one executable per firmware header under test.
+set(firmware_tests
+  core/status_test
+  math/quaternion_test
+  math/angles_test
+  orbit/circular_orbit_test
+  field/dipole_field_test
+  torques/gravity_gradient_test
+  torques/permanent_dipole_test
+  torques/induced_magnetization_test
+  torques/aerodynamic_drag_test
+  dynamics/jacobi_integral_test
+  integrators/rk4_order_test
+  sim/simulator_params_test
+  sim/simulator_step_test
+  sim/invariants_test
+  sim/sign_sensitivity_test
+)
+foreach(t IN LISTS firmware_tests)
+  string(REPLACE "/" "_" name "firmware_${t}")
+  attsim_add_test(${name} ${t}.cpp)
+endforeach()
+
+# The no-heap proof replaces the allocator in its own executable.
+attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
+
+# The C API, from C and from C++.
+add_executable(firmware_c_api_c_program c_api/c_program.c)
+target_link_libraries(firmware_c_api_c_program PRIVATE attsim::firmware m)
+target_compile_options(firmware_c_api_c_program PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror)
+set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
+add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
+attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)

@@ -1,0 +1,94 @@
+// no_heap_test.cpp — init and 1000 steps allocate nothing, in float and in double, through the C++ and
+// the C API. This executable replaces the C allocator (every operator new ends in malloc) with
+// counting wrappers around glibc's own, so any allocation anywhere in the process is seen.
+#include <cstddef>
+#include <cstdint>
+
+#include "attsim/attsim.h"
+#include "attsim/sim/simulator.hpp"
+#include "default_satellite.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace {
+std::uint64_t g_allocations = 0;  // allocation calls seen since start
+}
+
+extern "C" {
+void* malloc(std::size_t n) { ++g_allocations; return __libc_malloc(n); }
+void* calloc(std::size_t n, std::size_t s) { ++g_allocations; return __libc_calloc(n, s); }
+void* realloc(void* p, std::size_t n) { ++g_allocations; return __libc_realloc(p, n); }
+void* memalign(std::size_t a, std::size_t n) { ++g_allocations; return __libc_memalign(a, n); }
+void* aligned_alloc(std::size_t a, std::size_t n) { ++g_allocations; return __libc_memalign(a, n); }
+int posix_memalign(void** p, std::size_t a, std::size_t n) {
+  ++g_allocations;
+  *p = __libc_memalign(a, n);
+  return *p != nullptr ? 0 : 12;
+}
+void free(void* p) { __libc_free(p); }
+}
+
+#include "CppUTest/TestHarness.h"
+
+namespace {
+template <typename T> std::uint64_t allocations_in_init_and_1000_steps() {
+  const attsim::SimulatorParams<T> p = attsim::host::default_satellite<T>();
+  attsim::Simulator<T> sim;
+  const std::uint64_t before = g_allocations;
+  const attsim::Status s1 = sim.init(p);
+  const attsim::Status s2 = sim.step(1000);
+  T e = T(0);
+  sim.energy(e);
+  const attsim::TorqueTelemetry<T> tt = sim.torques();
+  const std::uint64_t after = g_allocations;
+  CHECK(s1 == attsim::Status::ok);
+  CHECK(s2 == attsim::Status::ok);
+  CHECK(tt.total.norm() > T(0));
+  return after - before;
+}
+}  // namespace
+
+TEST_GROUP(NoHeap){};
+
+TEST(NoHeap, TheCounterSeesAnAllocation) {
+  const std::uint64_t before = g_allocations;
+  void* volatile p = malloc(16);
+  free(p);
+  CHECK(g_allocations == before + 1);
+}
+
+TEST(NoHeap, DoubleInitAndThousandStepsAllocateNothing) {
+  LONGS_EQUAL(0, static_cast<long>(allocations_in_init_and_1000_steps<double>()));
+}
+
+TEST(NoHeap, FloatInitAndThousandStepsAllocateNothing) {
+  LONGS_EQUAL(0, static_cast<long>(allocations_in_init_and_1000_steps<float>()));
+}
+
+TEST(NoHeap, TheCApiAllocatesNothing) {
+  static attsim_sim_f simf;
+  static attsim_sim_d simd;
+  attsim_params_f pf;
+  attsim_params_d pd;
+  const std::uint64_t before = g_allocations;
+  attsim_params_default_f(&pf);
+  attsim_params_default_d(&pd);
+  pf.magnet_enabled = 1;
+  pf.magnet_dipole[2] = 0.3f;
+  const attsim_status a = attsim_init_f(&simf, &pf);
+  const attsim_status b = attsim_init_d(&simd, &pd);
+  const attsim_status c = attsim_step_f(&simf, 1000);
+  const attsim_status d = attsim_step_d(&simd, 1000);
+  const std::uint64_t after = g_allocations;
+  LONGS_EQUAL(ATTSIM_OK, a);
+  LONGS_EQUAL(ATTSIM_OK, b);
+  LONGS_EQUAL(ATTSIM_OK, c);
+  LONGS_EQUAL(ATTSIM_OK, d);
+  LONGS_EQUAL(0, static_cast<long>(after - before));
+}
