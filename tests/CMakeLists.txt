@@ -17,6 +17,6 @@ function(attsim_add_test name)
 endfunction()
 
 add_subdirectory(firmware)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/host/CMakeLists.txt AND TARGET attsim_host)
+if(ATTSIM_BUILD_HOST AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host)
 endif()
