@@ -23,11 +23,9 @@ using Dynamics = attsim::AttitudeDynamics<double, Set>;
 
 Dynamics all_torques() {
   Dynamics d;
-  d.inertia = Vec3<double>(0.03, 0.025, 0.006);
-  d.inertia_inv = d.inertia.cwiseInverse();
-  d.orbit.radius = 6878137.0;
-  d.omega0 = d.orbit.rate();
-  d.field = attsim::DipoleField<double>(attsim::DipoleFieldParams<double>{}, d.orbit.radius, 0.0);
+  attsim::CircularOrbit<double> orbit;
+  orbit.radius = 6878137.0;
+  d.set_orbit(Vec3<double>(0.03, 0.025, 0.006), orbit, attsim::DipoleFieldParams<double>{});
   auto& [gg, magnet, shell, aero] = d.torques.models;
   gg.enabled = true;
   magnet.enabled = true;
@@ -114,7 +112,7 @@ TEST(JacobiIntegral, EachTorqueIsMinusTheGradientOfItsPotential) {
 TEST(JacobiIntegral, IsUndefinedOnAnInclinedOrbitWithAMagneticTorque) {
   Dynamics d = all_torques();
   CHECK(attsim::jacobi_integral_defined(d));
-  d.field = attsim::DipoleField<double>(attsim::DipoleFieldParams<double>{}, d.orbit.radius, 0.5);
+  d.field = attsim::DipoleField<double>(attsim::DipoleFieldParams<double>{}, 6878137.0, 0.5);
   CHECK_FALSE(attsim::jacobi_integral_defined(d));
   std::get<1>(d.torques.models).enabled = false;
   std::get<2>(d.torques.models).enabled = false;

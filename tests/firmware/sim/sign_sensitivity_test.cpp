@@ -25,11 +25,9 @@ template <typename T> using AD = attsim::AerodynamicDrag<T>;
 // Relative Jacobi drift over 3 orbits of a torque set with the given models, in the default-like case.
 template <typename Set> double relative_drift() {
   attsim::AttitudeDynamics<double, Set> d;
-  d.inertia = Vec3<double>(0.03, 0.025, 0.006);
-  d.inertia_inv = d.inertia.cwiseInverse();
-  d.orbit.radius = 6878137.0;
-  d.omega0 = d.orbit.rate();
-  d.field = attsim::DipoleField<double>(attsim::DipoleFieldParams<double>{}, d.orbit.radius, 0.0);
+  attsim::CircularOrbit<double> orbit;
+  orbit.radius = 6878137.0;
+  d.set_orbit(Vec3<double>(0.03, 0.025, 0.006), orbit, attsim::DipoleFieldParams<double>{});
   auto& [gg, magnet, shell, aero] = d.torques.models;
   gg.enabled = true;
   magnet.enabled = true;

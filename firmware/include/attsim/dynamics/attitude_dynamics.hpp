@@ -16,12 +16,19 @@
 namespace attsim {
 
 template <typename T, typename TorqueSetT> struct AttitudeDynamics {
-  Vec3<T> inertia = Vec3<T>::Ones();   //!< [kg m^2] principal moments (A, B, C)
-  Vec3<T> inertia_inv = Vec3<T>::Ones();  //!< [1/(kg m^2)] their reciprocals
-  CircularOrbit<T> orbit;              //!< the given circular orbit
-  T omega0 = T(0);                     //!< [rad/s] orbital rate, cached from orbit
-  DipoleField<T> field;                //!< geomagnetic dipole on this orbit
-  TorqueSetT torques;                  //!< the torque models
+  Vec3<T> inertia = Vec3<T>::Ones();  //!< [kg m^2] principal moments (A, B, C)
+  T omega0 = T(0);                    //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
+  T arg_latitude0 = T(0);             //!< [rad] argument of latitude u at t = 0
+  DipoleField<T> field;               //!< geomagnetic dipole on this orbit
+  TorqueSetT torques;                 //!< the torque models
+
+  /// Sets inertia, orbit and field from their parameters (torques are set separately).
+  void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const DipoleFieldParams<T>& field_params) noexcept {
+    inertia = J;
+    omega0 = orbit.rate();
+    arg_latitude0 = orbit.arg_latitude0;
+    field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
+  }
 
   /// Attitude, orbital axes and field in body axes for state x at time t [s].
   TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept {
@@ -31,7 +38,7 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     c.Y_B = c.C_OB.row(1).transpose();
     c.Z_B = c.C_OB.row(2).transpose();
     if (torques.any_magnetic_enabled()) {
-      const Vec3<T> B_O = field.orbital(orbit.arg_latitude(omega0, t));
+      const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
       c.B_B = c.C_OB.transpose() * B_O;
     } else {
       c.B_B.setZero();
@@ -57,7 +64,7 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     dxdt.template head<4>() = T(0.5) * quaternion_multiply<T>(q, w_rel_q);
     const Vec3<T> h = inertia.cwiseProduct(w);
     const Vec3<T> M = torques.total(c);
-    dxdt.template tail<3>() = inertia_inv.cwiseProduct(M - w.cross(h));
+    dxdt.template tail<3>() = (M - w.cross(h)).cwiseQuotient(inertia);
   }
 };
 

@@ -48,11 +48,7 @@ template <typename T> class Simulator {
     const Status s = validate(p);
     if (s != Status::ok) return s;
     Dynamics d;
-    d.inertia = p.inertia;
-    d.inertia_inv = p.inertia.cwiseInverse();
-    d.orbit = p.orbit;
-    d.omega0 = p.orbit.rate();
-    d.field = DipoleField<T>(p.field, p.orbit.radius, p.orbit.inclination);
+    d.set_orbit(p.inertia, p.orbit, p.field);
     d.torques.models = std::make_tuple(p.gravity_gradient, p.magnet, p.shell, p.aero);
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
     x_.template head<4>() = q_scaled / q_scaled.norm();
@@ -74,17 +70,18 @@ template <typename T> class Simulator {
     const StateVector<T> x_start = x_;
     const std::uint64_t ticks_start = clock_.ticks;
     for (std::uint32_t i = 0; i < n; ++i) {
-      stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next_);
-      Vec4<T> q = x_next_.template head<4>();
+      StateVector<T> x_next;
+      stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
+      Vec4<T> q = x_next.template head<4>();
       q /= q.norm();
-      x_next_.template head<4>() = q;
-      if (!all_finite(x_next_)) {
+      x_next.template head<4>() = q;
+      if (!all_finite(x_next)) {
         x_ = x_start;
         clock_.ticks = ticks_start;
         faulted_ = true;
         return Status::non_finite_state;
       }
-      x_ = x_next_;
+      x_ = x_next;
       ++clock_.ticks;
     }
     return Status::ok;
@@ -126,7 +123,6 @@ template <typename T> class Simulator {
   Dynamics sys_;                               //!< right-hand side with its parameters
   Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffers
   StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B)
-  StateVector<T> x_next_ = StateVector<T>::Zero();  //!< candidate next state, checked before commit
   TickClock<T> clock_;                         //!< t = t0 + ticks·dt
   bool initialised_ = false;                   //!< init() succeeded
   bool faulted_ = false;                       //!< a step failed
