@@ -30,7 +30,7 @@ target_compile_features(attsim_firmware PUBLIC cxx_std_17)
 target_include_directories(attsim_firmware PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen)
+target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen m)  # libm: sqrt, sin, cos, atan2
 target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
 target_compile_options(attsim_firmware PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)

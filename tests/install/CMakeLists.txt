@@ -1,0 +1,7 @@
+# tests/install — a flight-software project linking attsim from an install tree and from its sources.
+foreach(mode installed subdirectory)
+  add_test(NAME install_flight_app_${mode}
+           COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/flight_app_test.cmake)
+endforeach()
