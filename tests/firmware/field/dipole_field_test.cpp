@@ -55,6 +55,6 @@ TEST(DipoleField, RejectsANonPositiveReferenceRadius) {
   p.reference_radius = 0.0;
   CHECK(p.validate() == attsim::Status::non_positive_field_radius);
   p.reference_radius = 1.0;
-  p.equatorial = INFINITY;
+  p.equatorial = static_cast<double>(INFINITY);
   CHECK(p.validate() == attsim::Status::non_finite_parameter);
 }

@@ -31,6 +31,6 @@ TEST(CircularOrbit, RejectsRadiiBelowTheEarthAndBadNumbers) {
   o.mu = 0.0;
   CHECK(o.validate() == attsim::Status::non_positive_gravity_constant);
   o.mu = 3.9e14;
-  o.inclination = NAN;
+  o.inclination = static_cast<double>(NAN);
   CHECK(o.validate() == attsim::Status::non_finite_parameter);
 }

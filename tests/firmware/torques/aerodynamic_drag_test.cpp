@@ -58,6 +58,6 @@ TEST(AerodynamicDrag, RejectsANegativeForce) {
   aero.force = -1e-9;
   CHECK(aero.validate() == attsim::Status::negative_drag_force);
   aero.force = 1e-6;
-  aero.r_cp_B(1) = NAN;
+  aero.r_cp_B(1) = static_cast<double>(NAN);
   CHECK(aero.validate() == attsim::Status::non_finite_parameter);
 }

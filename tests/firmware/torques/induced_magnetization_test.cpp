@@ -79,7 +79,7 @@ TEST(InducedMagnetization, RejectsAZeroAxisAndAnAsymmetricTensorAndLeavesTheMode
   attsim::InducedMagnetization<double> s;
   CHECK(attsim::make_shell<double>(100.0, Vec3<double>::Zero(), s) == attsim::Status::zero_shell_axis);
   CHECK_FALSE(s.enabled);
-  CHECK(attsim::make_shell<double>(NAN, Vec3<double>(1, 0, 0), s) == attsim::Status::non_finite_parameter);
+  CHECK(attsim::make_shell<double>(static_cast<double>(NAN), Vec3<double>(1, 0, 0), s) == attsim::Status::non_finite_parameter);
   s.K(0, 1) = 1.0;
   CHECK(s.validate() == attsim::Status::asymmetric_susceptibility);
 }
