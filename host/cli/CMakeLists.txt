@@ -1,0 +1,22 @@
+# host/cli — the `attsim` command line (contract 3). One verb per *_command.cpp, listed in main.cpp.
+#
+# attsim_host_cli holds what verbs share (failure reporting, firmware runs, comparisons, output files);
+# a part that adds verbs (e.g. host/equilibria) builds them into its own library linking attsim_host_cli,
+# and registers it before this directory is processed with
+#   set_property(GLOBAL APPEND PROPERTY ATTSIM_CLI_VERB_LIBRARIES <its library>)
+# then declares and calls its add_<verb>_command in main.cpp.
+find_path(ATTSIM_CLI11_INCLUDE_DIR CLI/CLI.hpp)
+if(NOT ATTSIM_CLI11_INCLUDE_DIR)
+  message(FATAL_ERROR "attsim: CLI11 not found (Debian: apt-get install libcli11-dev)")
+endif()
+
+add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp progress_bar.cpp)
+target_include_directories(attsim_host_cli PUBLIC ${PROJECT_SOURCE_DIR}/host ${ATTSIM_CLI11_INCLUDE_DIR})
+target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim::firmware)
+target_compile_options(attsim_host_cli PRIVATE ${ATTSIM_WARNINGS})
+
+get_property(attsim_cli_verb_libraries GLOBAL PROPERTY ATTSIM_CLI_VERB_LIBRARIES)
+add_executable(attsim main.cpp scenario_command.cpp simulate_command.cpp)
+target_link_libraries(attsim PRIVATE attsim_host_cli ${attsim_cli_verb_libraries})
+target_compile_options(attsim PRIVATE ${ATTSIM_WARNINGS})
+set_target_properties(attsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

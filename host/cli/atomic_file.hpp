@@ -1,0 +1,40 @@
+// atomic_file.hpp — an output file that appears complete or not at all.
+//
+// Writes go to a hidden temporary file in the target's directory; commit() flushes, closes and renames
+// it into place (rename is atomic within a file system). If commit() is never reached — an error, an
+// exception — the destructor removes the temporary, so no half-written file is ever left under the
+// target's name.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace attsim::cli {
+
+class AtomicFile {
+ public:
+  AtomicFile() = default;
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// Creates the temporary for `path`; false (with error() set) when that is impossible.
+  bool open(const std::string& path);
+
+  /// The stream to write to (valid between open() and commit()).
+  std::FILE* stream() const noexcept { return f_; }
+
+  /// Flushes, closes and renames into place; false (with error() set, temporary removed) on failure.
+  bool commit();
+
+  /// Why the last open() or commit() failed.
+  const std::string& error() const noexcept { return error_; }
+
+ private:
+  void discard() noexcept;
+
+  std::FILE* f_ = nullptr;
+  std::string path_, tmp_, error_;
+};
+
+}  // namespace attsim::cli

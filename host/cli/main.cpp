@@ -1,0 +1,37 @@
+// main.cpp — the `attsim` command line: one verb per file, each added by its registration function.
+//
+// To add a verb: write `void add_<verb>_command(CLI::App&)` in its own file (in host/cli/ or in the part
+// that owns it, see CMakeLists.txt here), declare it below and call it in main().
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace attsim::cli {
+void add_scenario_command(CLI::App& app);  // scenario_command.cpp
+void add_simulate_command(CLI::App& app);  // simulate_command.cpp
+// void add_compare_command(CLI::App& app);   // compare_command.cpp
+// void add_converge_command(CLI::App& app);  // converge_command.cpp
+}  // namespace attsim::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{"attsim — attitude simulation harness: firmware RK4 runs, reference comparisons, convergence"};
+  app.require_subcommand(1);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
+  });
+  attsim::cli::add_scenario_command(app);
+  attsim::cli::add_simulate_command(app);
+  // attsim::cli::add_compare_command(app);
+  // attsim::cli::add_converge_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "attsim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,81 @@
+// simulate_command.cpp — `attsim simulate [SCENARIO] [-o FILE.csv] [--quiet]`: the firmware RK4 run.
+//
+// CSV columns (contract 2): t, qw, qx, qy, qz, alpha_deg, beta_deg, gamma_deg, wx, wy, wz, energy,
+// with q = q_OB, w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty).
+// Numbers carry the run scalar's round-trip precision (9 digits for float, 17 for double).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "attsim/core/constants.hpp"
+#include "cli/atomic_file.hpp"
+#include "cli/cli_support.hpp"
+#include "cli/firmware_run.hpp"
+#include "cli/progress_bar.hpp"
+
+namespace attsim::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;  //!< file, or "" for the default
+  std::string output;    //!< CSV path, or "" for stdout
+  bool quiet = false;    //!< no progress bar
+};
+
+template <typename T> void write_row(std::FILE* f, const Simulator<T>& sim, int digits) {
+  const double r2d = 180.0 / Constants<double>::pi;
+  const Vec4<T> q = sim.q_OB();
+  const Vec3<T> a = sim.angles();
+  const Vec3<T> w = sim.omega_BN_B();
+  std::fprintf(f, "%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,", digits, double(sim.time()), digits,
+               double(q(0)), digits, double(q(1)), digits, double(q(2)), digits, double(q(3)), digits,
+               double(a(0)) * r2d, digits, double(a(1)) * r2d, digits, double(a(2)) * r2d, digits, double(w(0)),
+               digits, double(w(1)), digits, double(w(2)));
+  T e = T(0);
+  if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+  std::fputc('\n', f);
+}
+
+template <typename T> void simulate(const host::Scenario& s, const SimulateOptions& o) {
+  AtomicFile file;
+  std::FILE* out = stdout;
+  if (!o.output.empty()) {
+    if (!file.open(o.output)) fail("simulate", file.error());
+    out = file.stream();
+  }
+  const int digits = sizeof(T) == sizeof(float) ? 9 : 17;
+  std::fputs("t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy\n", out);
+  ProgressBar bar("simulate", !o.quiet);
+  const FirmwareRunStatus r = run_firmware<T>(
+      s, [&](std::uint64_t, const Simulator<T>& sim) { write_row(out, sim, digits); },
+      [&](std::uint64_t done, std::uint64_t total) { bar.update(done, total); });
+  bar.finish();
+  if (r.status != Status::ok) {
+    fail("simulate", std::string("the firmware stopped at report ") + std::to_string(r.report) + ": " +
+                         status_message(r.status) + " (" + status_name(r.status) + "); no output written");
+  }
+  if (!o.output.empty() && !file.commit()) fail("simulate", file.error());
+  if (o.output.empty()) std::fflush(stdout);
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Run the firmware RK4 over a scenario and write its CSV (contract 2)");
+  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
+  sub->add_option("-o,--output", o->output, "CSV file to write (standard output when omitted)");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
+  sub->callback([o] {
+    const host::Scenario s = load_scenario_or_fail("simulate", o->scenario);
+    if (s.run.scalar == host::Scalar::float32) {
+      simulate<float>(s, *o);
+    } else {
+      simulate<double>(s, *o);
+    }
+  });
+}
+
+}  // namespace attsim::cli

@@ -1,0 +1,70 @@
+// scenario.hpp — one simulation scenario: the simulator parameters plus the run settings (contract 1).
+//
+// Units are the firmware's (SI, radians) in `params`; `form` remembers which of the alternative keys a
+// file used (altitude or radius, angles or quaternion, relative or absolute rate, the shell's form) and
+// their values as written, so that a scenario prints back the way it was read.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "attsim/sim/simulator_params.hpp"
+
+namespace attsim::host {
+
+/// The scalar the firmware runs in.
+enum class Scalar { float32, float64 };
+
+/// "float" or "double".
+const char* scalar_name(Scalar s) noexcept;
+
+/// The [run] table: how long, how often to report, in which scalar (the step is params.dt).
+struct RunSettings {
+  double duration = 0.0;              //!< [s] total simulated time, a whole multiple of output_every
+  double output_every = 0.0;          //!< [s] report interval, a whole multiple of the step
+  Scalar scalar = Scalar::float64;    //!< scalar of the firmware run
+};
+
+/// How the initial attitude was written.
+enum class AttitudeForm { angles_deg, quaternion };
+/// How the initial rate was written.
+enum class RateForm { relative, absolute };
+/// How the induced magnetization was written.
+enum class ShellForm { k_axis, permeability_volume_axis, susceptibility };
+
+/// The alternatives a file chose and their values as written.
+struct ScenarioForm {
+  bool orbit_by_altitude = true;                    //!< `altitude` (else `radius`)
+  double orbit_value = 0.0;                         //!< [m] altitude or radius as written
+  double inclination_deg = 0.0;                     //!< [deg] as written
+  double arg_latitude_deg = 0.0;                    //!< [deg] as written
+  AttitudeForm attitude = AttitudeForm::angles_deg; //!< `angles_deg` or `quaternion`
+  std::array<double, 3> angles_deg{};               //!< [deg] pitch, yaw, roll, when angles_deg
+  RateForm rate = RateForm::relative;               //!< `rate_rel` or `rate_abs`
+  std::array<double, 3> rate_value{};               //!< [rad/s] as written (omega_BO_B or omega_BN_B)
+  ShellForm shell = ShellForm::k_axis;              //!< which [torques.shell] keys were given
+  double shell_k = 0.0;                             //!< [A m^2/T] k, when k_axis
+  double shell_relative_permeability = 1.0;         //!< [-] μ_r, when permeability_volume_axis
+  double shell_volume = 0.0;                        //!< [m^3] V, when permeability_volume_axis
+  std::array<double, 3> shell_axis{};               //!< [-] axis as written (not normalised)
+};
+
+/// A complete scenario.
+struct Scenario {
+  SimulatorParams<double> params;  //!< firmware parameters, SI (params.dt is [run] step)
+  RunSettings run;                 //!< [run]
+  ScenarioForm form;               //!< how the file wrote its alternatives
+  std::string source;              //!< file name, or "<default>"
+};
+
+/// Number of steps in the run (duration / step, validated to be whole by the loader).
+std::uint64_t total_steps(const Scenario& s) noexcept;
+
+/// Number of steps between reports (output_every / step).
+std::uint64_t steps_per_output(const Scenario& s) noexcept;
+
+/// The built-in default scenario (host/src/default_satellite.hpp's values).
+Scenario default_scenario();
+
+}  // namespace attsim::host

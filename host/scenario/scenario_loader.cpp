@@ -1,0 +1,545 @@
+// scenario_loader.cpp — strict TOML scenario reader (see scenario_loader.hpp and README.md here).
+//
+// Reading goes table by table: unknown keys are reported first (so a misspelt key is named as such,
+// not as a missing one), then each key is read with its type, length and finiteness checked, then the
+// assembled parameters go through the firmware's attsim::validate, whose Status is mapped back to the
+// key that caused it. Internally a failure is a ScenarioError thrown to the API boundary, where it is
+// turned into a LoadResult; nothing escapes the two public functions.
+#include "scenario/scenario_loader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <new>
+#include <sstream>
+#include <utility>
+
+#include <toml++/toml.h>
+
+#include "attsim/core/constants.hpp"
+#include "attsim/core/finite.hpp"
+#include "attsim/math/angles.hpp"
+#include "attsim/math/quaternion.hpp"
+#include "scenario/params_cast.hpp"
+
+namespace attsim::host {
+namespace {
+
+/// Most steps a scenario may ask for (about 3 years at 10 Hz); more is surely a mistake.
+constexpr double kMaxSteps = 1e12;
+
+/// Relative slack when checking that a ratio of times is a whole number.
+constexpr double kWholeSlack = 1e-9;
+
+/// A load failure on its way to the API boundary.
+struct ScenarioError {
+  std::string message;  //!< full one-line message
+  std::string key;      //!< dotted key, "" when none applies
+};
+
+const char* type_name(toml::node_type t) {
+  switch (t) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+std::string format_number(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+/// Builds messages with positions, and remembers where each key was read for later messages.
+class Context {
+ public:
+  explicit Context(std::string source) : source_(std::move(source)) {}
+
+  /// "<source>:<line>:<column>" of a node, or "<source>" when it has no position.
+  std::string where(const toml::source_region& r) const {
+    std::ostringstream s;
+    s << source_;
+    if (r.begin) s << ':' << r.begin.line << ':' << r.begin.column;
+    return s.str();
+  }
+
+  [[noreturn]] void fail_at(const toml::source_region& r, const std::string& key, const std::string& what) const {
+    throw ScenarioError{where(r) + ": key '" + key + "': " + what, key};
+  }
+
+  /// Fails at the position where `key` was read (or without a position if it was never read).
+  [[noreturn]] void fail_key(const std::string& key, const std::string& what) const {
+    const auto it = seen_.find(key);
+    fail_at(it != seen_.end() ? it->second : toml::source_region{}, key, what);
+  }
+
+  void remember(const std::string& key, const toml::source_region& r) { seen_[key] = r; }
+  bool was_read(const std::string& key) const { return seen_.count(key) != 0; }
+
+ private:
+  std::string source_;
+  std::map<std::string, toml::source_region> seen_;  //!< key → position of its value
+};
+
+/// One TOML table being read: unknown keys rejected on entry, typed getters afterwards.
+class TableReader {
+ public:
+  TableReader(Context& ctx, const toml::table& t, std::string path, std::initializer_list<const char*> allowed)
+      : ctx_(ctx), t_(t), path_(std::move(path)) {
+    for (auto&& [k, v] : t_) {
+      bool known = false;
+      for (const char* a : allowed) known = known || k.str() == a;
+      if (!known) {
+        const toml::source_region r = k.source().begin ? k.source() : v.source();
+        ctx_.fail_at(r, dotted(k.str()), "unknown key (allowed here: " + join(allowed) + ")");
+      }
+    }
+  }
+
+  std::string dotted(std::string_view k) const { return path_.empty() ? std::string(k) : path_ + "." + std::string(k); }
+
+  bool has(const char* k) const { return t_.contains(k); }
+
+  /// The node of key k, or nullptr when absent.
+  const toml::node* find(const char* k) {
+    const toml::node* n = t_.get(k);
+    if (n) ctx_.remember(dotted(k), n->source());
+    return n;
+  }
+
+  const toml::node& require(const char* k) {
+    const toml::node* n = find(k);
+    if (!n) ctx_.fail_at(t_.source(), dotted(k), "missing (required in [" + path_ + "])");
+    return *n;
+  }
+
+  /// Exactly one of keys a and b must be present; returns true for a.
+  bool one_of(const char* a, const char* b) {
+    const bool ha = has(a), hb = has(b);
+    if (ha && hb) {
+      ctx_.fail_at(t_.get(b)->source(), dotted(b), std::string("conflicts with '") + dotted(a) + "': give only one");
+    }
+    if (!ha && !hb) {
+      ctx_.fail_at(t_.source(), dotted(a), std::string("missing: give '") + a + "' or '" + b + "' in [" + path_ + "]");
+    }
+    return ha;
+  }
+
+  double number(const char* k) { return to_number(require(k), dotted(k)); }
+
+  double number_or(const char* k, double fallback) {
+    const toml::node* n = find(k);
+    return n ? to_number(*n, dotted(k)) : fallback;
+  }
+
+  bool boolean(const char* k) { return to_bool(require(k), dotted(k)); }
+
+  bool boolean_or(const char* k, bool fallback) {
+    const toml::node* n = find(k);
+    return n ? to_bool(*n, dotted(k)) : fallback;
+  }
+
+  std::string string_or(const char* k, const std::string& fallback) {
+    const toml::node* n = find(k);
+    if (!n) return fallback;
+    if (!n->is_string()) ctx_.fail_at(n->source(), dotted(k), std::string("expected a string, got ") + type_name(n->type()));
+    return n->as_string()->get();
+  }
+
+  template <std::size_t N> std::array<double, N> vector(const char* k) {
+    return to_vector<N>(require(k), dotted(k));
+  }
+
+  std::array<std::array<double, 3>, 3> matrix3(const char* k) {
+    const toml::node& n = require(k);
+    const std::string key = dotted(k);
+    const toml::array* rows = n.as_array();
+    if (!rows || rows->size() != 3) {
+      ctx_.fail_at(n.source(), key, "expected an array of 3 rows of 3 numbers, got " + describe_array(n));
+    }
+    std::array<std::array<double, 3>, 3> m{};
+    for (std::size_t i = 0; i < 3; ++i) m[i] = to_vector<3>((*rows)[i], key + "[" + std::to_string(i) + "]");
+    return m;
+  }
+
+  /// A sub-table, or nullptr when absent; anything else under that key is a type error.
+  const toml::table* subtable(const char* k) {
+    const toml::node* n = find(k);
+    if (!n) return nullptr;
+    if (!n->is_table()) ctx_.fail_at(n->source(), dotted(k), std::string("expected a table, got ") + type_name(n->type()));
+    return n->as_table();
+  }
+
+  const toml::table& required_subtable(const char* k) {
+    const toml::table* s = subtable(k);
+    if (!s) ctx_.fail_at(t_.source(), dotted(k), "missing table [" + dotted(k) + "]");
+    return *s;
+  }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  static std::string join(std::initializer_list<const char*> names) {
+    std::string s;
+    for (const char* n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+    return s;
+  }
+
+  static std::string describe_array(const toml::node& n) {
+    if (const toml::array* a = n.as_array()) return std::to_string(a->size()) + " elements";
+    return type_name(n.type());
+  }
+
+  double to_number(const toml::node& n, const std::string& key) {
+    double x = 0.0;
+    if (const auto* i = n.as_integer()) {
+      x = static_cast<double>(i->get());
+    } else if (const auto* f = n.as_floating_point()) {
+      x = f->get();
+    } else {
+      ctx_.fail_at(n.source(), key, std::string("expected a number, got ") + type_name(n.type()));
+    }
+    if (!std::isfinite(x)) ctx_.fail_at(n.source(), key, "must be finite, got " + format_number(x));
+    return x;
+  }
+
+  bool to_bool(const toml::node& n, const std::string& key) {
+    if (!n.is_boolean()) ctx_.fail_at(n.source(), key, std::string("expected true or false, got ") + type_name(n.type()));
+    return n.as_boolean()->get();
+  }
+
+  template <std::size_t N> std::array<double, N> to_vector(const toml::node& n, const std::string& key) {
+    const toml::array* a = n.as_array();
+    if (!a || a->size() != N) {
+      ctx_.fail_at(n.source(), key, "expected an array of " + std::to_string(N) + " numbers, got " + describe_array(n));
+    }
+    std::array<double, N> v{};
+    for (std::size_t i = 0; i < N; ++i) {
+      const toml::node& e = (*a)[i];
+      if (!e.is_number()) {
+        ctx_.fail_at(e.source(), key, "element " + std::to_string(i) + ": expected a number, got " + type_name(e.type()));
+      }
+      v[i] = e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get();
+      if (!std::isfinite(v[i])) {
+        ctx_.fail_at(e.source(), key, "element " + std::to_string(i) + " must be finite, got " + format_number(v[i]));
+      }
+    }
+    return v;
+  }
+
+  Context& ctx_;
+  const toml::table& t_;
+  std::string path_;
+};
+
+Vec3<double> vec3(const std::array<double, 3>& a) { return Vec3<double>(a[0], a[1], a[2]); }
+
+/// The key most likely responsible for a non-finite derived parameter.
+std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioForm& f) {
+  if (!all_finite(p.inertia)) return "satellite.inertia";
+  if (!is_finite(p.orbit.radius)) return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
+  if (!is_finite(p.orbit.inclination)) return "orbit.inclination_deg";
+  if (!is_finite(p.orbit.arg_latitude0)) return "orbit.arg_latitude_deg";
+  if (!is_finite(p.orbit.mu)) return "orbit.mu";
+  if (!is_finite(p.field.equatorial)) return "field.equatorial_T";
+  if (!is_finite(p.field.reference_radius)) return "field.reference_radius";
+  if (!all_finite(p.magnet.m_B)) return "torques.magnet.dipole";
+  if (!all_finite(p.shell.K)) {
+    switch (f.shell) {
+      case ShellForm::k_axis: return "torques.shell.k";
+      case ShellForm::permeability_volume_axis: return "torques.shell.volume";
+      case ShellForm::susceptibility: return "torques.shell.susceptibility";
+    }
+  }
+  if (!is_finite(p.aero.force)) return "torques.aero.force";
+  if (!all_finite(p.aero.r_cp_B)) return "torques.aero.center_of_pressure";
+  if (!all_finite(p.q_OB)) return f.attitude == AttitudeForm::angles_deg ? "initial.angles_deg" : "initial.quaternion";
+  if (!all_finite(p.omega_BN_B)) return f.rate == RateForm::relative ? "initial.rate_rel" : "initial.rate_abs";
+  if (!is_finite(p.dt)) return "run.step";
+  return "run";
+}
+
+/// The key a firmware validation Status refers to.
+std::string key_of(Status s, const SimulatorParams<double>& p, const ScenarioForm& f) {
+  switch (s) {
+    case Status::non_finite_parameter: return locate_non_finite(p, f);
+    case Status::non_positive_inertia:
+    case Status::inertia_triangle_violated: return "satellite.inertia";
+    case Status::invalid_time_step: return "run.step";
+    case Status::orbit_below_surface: return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
+    case Status::non_positive_gravity_constant: return "orbit.mu";
+    case Status::non_positive_field_radius: return "field.reference_radius";
+    case Status::invalid_initial_quaternion: return "initial.quaternion";
+    case Status::zero_shell_axis: return "torques.shell.axis";
+    case Status::asymmetric_susceptibility: return "torques.shell.susceptibility";
+    case Status::negative_drag_force: return "torques.aero.force";
+    default: return "scenario";
+  }
+}
+
+void read_satellite(Context& ctx, TableReader& root, Scenario& sc) {
+  TableReader t(ctx, root.required_subtable("satellite"), "satellite", {"inertia"});
+  sc.params.inertia = vec3(t.vector<3>("inertia"));
+}
+
+void read_orbit(Context& ctx, TableReader& root, Scenario& sc) {
+  TableReader t(ctx, root.required_subtable("orbit"), "orbit",
+                {"altitude", "radius", "inclination_deg", "arg_latitude_deg", "mu"});
+  SimulatorParams<double>& p = sc.params;
+  sc.form.orbit_by_altitude = t.one_of("altitude", "radius");
+  if (sc.form.orbit_by_altitude) {
+    sc.form.orbit_value = t.number("altitude");
+    p.orbit.radius = Constants<double>::earth_radius + sc.form.orbit_value;
+  } else {
+    sc.form.orbit_value = t.number("radius");
+    p.orbit.radius = sc.form.orbit_value;
+  }
+  const double deg = Constants<double>::pi / 180.0;
+  sc.form.inclination_deg = t.number("inclination_deg");
+  sc.form.arg_latitude_deg = t.number("arg_latitude_deg");
+  p.orbit.inclination = sc.form.inclination_deg * deg;
+  p.orbit.arg_latitude0 = sc.form.arg_latitude_deg * deg;
+  p.orbit.mu = t.number_or("mu", Constants<double>::earth_mu);
+}
+
+void read_field(Context& ctx, TableReader& root, Scenario& sc) {
+  const toml::table* f = root.subtable("field");
+  if (!f) return;  // IGRF-2020 dipole defaults
+  TableReader t(ctx, *f, "field", {"equatorial_T", "reference_radius"});
+  sc.params.field.equatorial = t.number_or("equatorial_T", Constants<double>::dipole_equatorial_field);
+  sc.params.field.reference_radius = t.number_or("reference_radius", Constants<double>::dipole_reference_radius);
+}
+
+void read_shell(Context& ctx, const toml::table& s, Scenario& sc) {
+  TableReader t(ctx, s, "torques.shell", {"enabled", "k", "relative_permeability", "volume", "axis", "susceptibility"});
+  SimulatorParams<double>& p = sc.params;
+  // Exactly one of the three forms; the first key of a second form is the one reported.
+  const bool has_k = t.has("k"), has_mu = t.has("relative_permeability") || t.has("volume"),
+             has_K = t.has("susceptibility");
+  if (!has_k && !has_mu && !has_K) {
+    ctx.fail_at(s.source(), "torques.shell.k",
+                "missing: give 'k' + 'axis', or 'relative_permeability' + 'volume' + 'axis', or 'susceptibility'");
+  }
+  if (int(has_k) + int(has_mu) + int(has_K) > 1) {
+    const char* extra = has_K ? "susceptibility" : (t.has("relative_permeability") ? "relative_permeability" : "volume");
+    ctx.fail_at(s.get(extra)->source(), t.dotted(extra),
+                "conflicts with another form of [torques.shell]: give 'k', or 'relative_permeability' + 'volume', "
+                "or 'susceptibility'");
+  }
+  const bool enabled = t.boolean_or("enabled", true);
+  if (has_K) {
+    sc.form.shell = ShellForm::susceptibility;
+    if (t.has("axis")) {
+      const toml::node* n = t.find("axis");
+      ctx.fail_at(n->source(), "torques.shell.axis", "not used with 'susceptibility' (the tensor holds the axes)");
+    }
+    const auto K = t.matrix3("susceptibility");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) p.shell.K(i, j) = K[std::size_t(i)][std::size_t(j)];
+    p.shell.enabled = enabled;
+    return;
+  }
+  double k = 0.0;
+  if (has_k) {
+    sc.form.shell = ShellForm::k_axis;
+    k = sc.form.shell_k = t.number("k");
+  } else {
+    sc.form.shell = ShellForm::permeability_volume_axis;
+    sc.form.shell_relative_permeability = t.number("relative_permeability");
+    sc.form.shell_volume = t.number("volume");
+    if (sc.form.shell_volume < 0.0) ctx.fail_key("torques.shell.volume", "must be >= 0 [m^3], got " + format_number(sc.form.shell_volume));
+    k = (sc.form.shell_relative_permeability - 1.0) * sc.form.shell_volume / Constants<double>::vacuum_permeability;
+  }
+  sc.form.shell_axis = t.vector<3>("axis");
+  const Status st = make_shell<double>(k, vec3(sc.form.shell_axis), p.shell);
+  if (st != Status::ok) {
+    ctx.fail_key(st == Status::zero_shell_axis ? "torques.shell.axis" : (has_k ? "torques.shell.k" : "torques.shell.volume"),
+                 std::string(status_message(st)) + " (" + status_name(st) + ")");
+  }
+  p.shell.enabled = enabled;
+}
+
+void read_torques(Context& ctx, TableReader& root, Scenario& sc) {
+  TableReader t(ctx, root.required_subtable("torques"), "torques", {"gravity_gradient", "magnet", "shell", "aero"});
+  SimulatorParams<double>& p = sc.params;
+  p.gravity_gradient.enabled = t.boolean("gravity_gradient");
+  p.magnet.enabled = false;
+  if (const toml::table* m = t.subtable("magnet")) {
+    TableReader mt(ctx, *m, "torques.magnet", {"enabled", "dipole"});
+    p.magnet.enabled = mt.boolean_or("enabled", true);
+    p.magnet.m_B = vec3(mt.vector<3>("dipole"));
+  }
+  p.shell.enabled = false;
+  if (const toml::table* s = t.subtable("shell")) read_shell(ctx, *s, sc);
+  p.aero.enabled = false;
+  if (const toml::table* a = t.subtable("aero")) {
+    TableReader at(ctx, *a, "torques.aero", {"enabled", "force", "center_of_pressure"});
+    p.aero.enabled = at.boolean_or("enabled", true);
+    p.aero.force = at.number("force");
+    p.aero.r_cp_B = vec3(at.vector<3>("center_of_pressure"));
+  }
+}
+
+/// Reads [initial] (after [orbit], whose rate turns rate_rel into omega_BN_B).
+void read_initial(Context& ctx, TableReader& root, Scenario& sc) {
+  TableReader t(ctx, root.required_subtable("initial"), "initial", {"angles_deg", "quaternion", "rate_rel", "rate_abs"});
+  SimulatorParams<double>& p = sc.params;
+  const bool by_angles = t.one_of("angles_deg", "quaternion");
+  Mat3<double> C_OB = Mat3<double>::Identity();
+  bool have_attitude = true;
+  if (by_angles) {
+    sc.form.attitude = AttitudeForm::angles_deg;
+    sc.form.angles_deg = t.vector<3>("angles_deg");
+    const double deg = Constants<double>::pi / 180.0;
+    C_OB = dcm_from_angles<double>(Vec3<double>(sc.form.angles_deg[0] * deg, sc.form.angles_deg[1] * deg,
+                                                sc.form.angles_deg[2] * deg));
+    p.q_OB = quaternion_from_dcm<double>(C_OB);
+  } else {
+    sc.form.attitude = AttitudeForm::quaternion;
+    const std::array<double, 4> q = t.vector<4>("quaternion");
+    p.q_OB = Vec4<double>(q[0], q[1], q[2], q[3]);
+    // A zero quaternion is left for validation to name; any other is normalised as the firmware does.
+    const double scale = p.q_OB.cwiseAbs().maxCoeff();
+    have_attitude = scale > 0.0;
+    if (have_attitude) C_OB = dcm_from_quaternion<double>(Vec4<double>(p.q_OB / scale));
+  }
+  const bool relative = t.one_of("rate_rel", "rate_abs");
+  sc.form.rate = relative ? RateForm::relative : RateForm::absolute;
+  sc.form.rate_value = t.vector<3>(relative ? "rate_rel" : "rate_abs");
+  p.omega_BN_B = vec3(sc.form.rate_value);
+  // omega_BN_B = omega_BO_B + ω0 Ŷ_B (Ŷ_B the second row of C_OB); the orbit has been read already.
+  if (relative && have_attitude) {
+    p.omega_BN_B = vec3(sc.form.rate_value) + p.orbit.rate() * Vec3<double>(C_OB.row(1).transpose());
+  }
+}
+
+void read_run(Context& ctx, TableReader& root, Scenario& sc) {
+  TableReader t(ctx, root.required_subtable("run"), "run", {"step", "duration", "output_every", "scalar"});
+  sc.params.dt = t.number("step");
+  sc.run.duration = t.number("duration");
+  sc.run.output_every = t.number("output_every");
+  const std::string scalar = t.string_or("scalar", "double");
+  if (scalar == "double") {
+    sc.run.scalar = Scalar::float64;
+  } else if (scalar == "float") {
+    sc.run.scalar = Scalar::float32;
+  } else {
+    ctx.fail_key("run.scalar", "expected \"double\" or \"float\", got \"" + scalar + "\"");
+  }
+}
+
+/// Whole-number ratio a / b (b > 0), or fails naming key.
+std::uint64_t whole_ratio(const Context& ctx, double a, double b, const std::string& key, const std::string& what) {
+  const double r = a / b;
+  if (!(r <= kMaxSteps)) {
+    ctx.fail_key(key, what + " gives " + format_number(r) + " steps, more than the limit " + format_number(kMaxSteps));
+  }
+  const double n = std::round(r);
+  if (!(n >= 1.0) || std::fabs(r - n) > kWholeSlack * n) {
+    ctx.fail_key(key, what + " is not a whole positive multiple (ratio " + format_number(r) + ")");
+  }
+  return static_cast<std::uint64_t>(n);
+}
+
+void check_run(const Context& ctx, const Scenario& sc) {
+  const double step = sc.params.dt;
+  if (!(sc.run.duration > 0.0)) ctx.fail_key("run.duration", "must be > 0 [s], got " + format_number(sc.run.duration));
+  if (!(sc.run.output_every > 0.0)) {
+    ctx.fail_key("run.output_every", "must be > 0 [s], got " + format_number(sc.run.output_every));
+  }
+  whole_ratio(ctx, sc.run.output_every, step, "run.output_every", "output_every / step");
+  whole_ratio(ctx, sc.run.duration, step, "run.duration", "duration / step");
+  whole_ratio(ctx, sc.run.duration, sc.run.output_every, "run.duration", "duration / output_every");
+}
+
+void validate_with_firmware(const Context& ctx, const Scenario& sc) {
+  const Status s = validate(sc.params);
+  if (s != Status::ok) {
+    ctx.fail_key(key_of(s, sc.params, sc.form), std::string(status_message(s)) + " (" + status_name(s) + ")");
+  }
+  if (sc.run.scalar == Scalar::float32) {
+    const SimulatorParams<float> pf = params_cast<float>(sc.params);
+    const Status sf = validate(pf);
+    if (sf != Status::ok) {
+      ctx.fail_key(key_of(sf, params_cast<double>(pf), sc.form),
+                   std::string(status_message(sf)) + " once rounded to float (" + status_name(sf) + ")");
+    }
+  }
+}
+
+Scenario read_root(Context& ctx, const toml::table& root_table, std::string_view source) {
+  Scenario sc;
+  sc.source = std::string(source);
+  sc.params = SimulatorParams<double>{};
+  TableReader root(ctx, root_table, "", {"satellite", "orbit", "field", "torques", "initial", "run"});
+  read_satellite(ctx, root, sc);
+  read_orbit(ctx, root, sc);
+  read_field(ctx, root, sc);
+  read_torques(ctx, root, sc);
+  read_initial(ctx, root, sc);
+  read_run(ctx, root, sc);
+  validate_with_firmware(ctx, sc);
+  check_run(ctx, sc);
+  return sc;
+}
+
+LoadResult failure(std::string message, std::string key) {
+  LoadResult r;
+  r.error = std::move(message);
+  r.key = std::move(key);
+  return r;
+}
+
+}  // namespace
+
+LoadResult parse_scenario(std::string_view text, std::string_view source_name) noexcept {
+  try {
+    const std::string source(source_name.empty() ? std::string_view("<scenario>") : source_name);
+    Context ctx(source);
+    toml::table root;
+    try {
+      root = toml::parse(text, source);
+    } catch (const toml::parse_error& e) {
+      return failure(ctx.where(e.source()) + ": TOML syntax error: " + std::string(e.description()), "");
+    }
+    LoadResult r;
+    r.scenario = read_root(ctx, root, source);
+    return r;
+  } catch (const ScenarioError& e) {
+    return failure(e.message, e.key);
+  } catch (const std::bad_alloc&) {
+    return failure(std::string(source_name) + ": out of memory while reading the scenario", "");
+  } catch (const std::exception& e) {
+    return failure(std::string(source_name) + ": " + e.what(), "");
+  } catch (...) {
+    return failure(std::string(source_name) + ": unexpected error while reading the scenario", "");
+  }
+}
+
+LoadResult load_scenario_file(const std::string& path) noexcept {
+  try {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return failure(path + ": is a directory, not a scenario file", "");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return failure(path + ": cannot open the scenario file", "");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    if (in.bad()) return failure(path + ": cannot read the scenario file", "");
+    return parse_scenario(buf.str(), path);
+  } catch (...) {
+    return failure(path + ": cannot read the scenario file", "");
+  }
+}
+
+}  // namespace attsim::host
