@@ -1,0 +1,139 @@
+# tests/cross — the firmware on other targets (docs/integration.md).
+#   Host build (preset cross-host): attsim_golden_gen, the golden-vector generator, exported to
+#     attsim-host-tools.cmake for the cross builds; its run is a ctest check of its own.
+#   Cross build (presets cross-<target>, ATTSIM_CROSS_TARGET and ATTSIM_HOST_TOOLS set): the firmware
+#     compiled with stack analysis, a golden checker per scalar (a bare-metal image or a Linux program)
+#     linking the whole public C API, its image/budget check after every link (check_image.py), and
+#     ctest entries running it under qemu twice (run_twice.cmake).
+set(golden_c_options -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion
+    -Werror)
+find_program(ATTSIM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ATTSIM_PYTHON3)
+  find_program(ATTSIM_PYTHON3 python3 REQUIRED)
+endif()
+
+if(NOT CMAKE_CROSSCOMPILING)
+  foreach(s f d)
+    add_library(attsim_golden_${s} STATIC golden_scenarios.c golden_run.c)
+    target_link_libraries(attsim_golden_${s} PUBLIC attsim::firmware)
+    target_include_directories(attsim_golden_${s} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(attsim_golden_${s} PRIVATE ${golden_c_options})
+    set_target_properties(attsim_golden_${s} PROPERTIES C_EXTENSIONS OFF)
+  endforeach()
+  target_compile_definitions(attsim_golden_f PRIVATE GOLDEN_SCALAR_FLOAT)
+  target_compile_definitions(attsim_golden_d PRIVATE GOLDEN_SCALAR_DOUBLE)
+  add_executable(attsim_golden_gen golden_gen.cpp)
+  target_link_libraries(attsim_golden_gen PRIVATE attsim_golden_f attsim_golden_d m)
+  target_compile_options(attsim_golden_gen PRIVATE ${ATTSIM_WARNINGS})
+  export(TARGETS attsim_golden_gen NAMESPACE attsim_host:: FILE ${CMAKE_BINARY_DIR}/attsim-host-tools.cmake)
+  # The generator fails when a scenario would not notice a missing torque; run it as a test too.
+  add_test(NAME cross_golden_generator COMMAND attsim_golden_gen ${CMAKE_CURRENT_BINARY_DIR})
+  return()
+endif()
+
+if(NOT ATTSIM_CROSS_TARGET)
+  message(FATAL_ERROR "attsim: ATTSIM_CROSS_TARGET is not set (use a cross-<target> preset)")
+endif()
+if(NOT ATTSIM_HOST_TOOLS OR NOT EXISTS "${ATTSIM_HOST_TOOLS}")
+  message(FATAL_ERROR "attsim: ATTSIM_HOST_TOOLS='${ATTSIM_HOST_TOOLS}' is not a host build's "
+                      "attsim-host-tools.cmake; build the generator first: cmake --preset cross-host && "
+                      "cmake --build --preset cross-host")
+endif()
+include(${ATTSIM_HOST_TOOLS})
+include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
+
+# The firmware as the targets get it, plus what the budgets need: one section per function (so the
+# linker keeps only what is used), GCC's stack usage and call graph (.su, .ci next to the objects), and
+# a hard bound on every frame.
+target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sections -fstack-usage
+                       -fcallgraph-info=su -Wstack-usage=${ATTSIM_CROSS_FRAME_LIMIT})
+set(firmware_objects_dir ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware.dir)
+
+set(golden_dir ${CMAKE_CURRENT_BINARY_DIR}/golden)
+add_custom_command(
+  OUTPUT ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${golden_dir}
+  COMMAND $<TARGET_FILE:attsim_host::attsim_golden_gen> ${golden_dir}
+  DEPENDS $<TARGET_FILE:attsim_host::attsim_golden_gen>
+  COMMENT "Golden vectors from the host build")
+add_custom_target(attsim_golden_vectors DEPENDS ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h)
+
+if(ATTSIM_CROSS_BAREMETAL)
+  set(console console_semihosting.c)
+  set(console_libs attsim::baremetal)
+  set(program_suffix .elf)
+else()
+  set(console console_stdio.c)
+  set(console_libs m)
+  set(program_suffix "")
+endif()
+
+foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
+  string(TOUPPER ${scalar} SCALAR)
+  set(program attsim_golden_${scalar})
+
+  add_executable(${program} golden_check.c golden_scenarios.c golden_run.c ${console})
+  set_target_properties(${program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${golden_dir})
+  target_compile_definitions(${program} PRIVATE GOLDEN_SCALAR_${SCALAR} GOLDEN_TARGET_NAME="${ATTSIM_CROSS_TARGET}")
+  target_compile_options(${program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
+  target_link_libraries(${program} PRIVATE attsim::firmware ${console_libs})
+  target_link_options(${program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${program}>.map)
+  add_dependencies(${program} attsim_golden_vectors)
+  if(ATTSIM_CROSS_BAREMETAL)
+    target_compile_definitions(${program} PRIVATE GOLDEN_MEASURE_STACK)
+    if(ATTSIM_CROSS_PAINTED_LIMIT)
+      target_compile_definitions(${program} PRIVATE GOLDEN_STACK_LIMIT=${ATTSIM_CROSS_PAINTED_LIMIT}u)
+    endif()
+    if(ATTSIM_CROSS_PAINTED_GOAL)
+      target_compile_definitions(${program} PRIVATE GOLDEN_STACK_GOAL=${ATTSIM_CROSS_PAINTED_GOAL}u)
+    endif()
+  endif()
+
+  # sizeof(Simulator<scalar>) and its parts, read from this object's symbol sizes.
+  add_library(attsim_size_probe_${scalar} OBJECT simulator_size_probe.cpp)
+  target_link_libraries(attsim_size_probe_${scalar} PRIVATE attsim::firmware)
+  target_compile_definitions(attsim_size_probe_${scalar} PRIVATE ATTSIM_PROBE_SCALAR=${scalar}
+                             ${ATTSIM_FIRMWARE_DEFINITIONS})
+  target_compile_options(attsim_size_probe_${scalar} PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
+
+  # Forbidden symbols and budgets after every link: fails the build, prints the table.
+  set(budget_args "")
+  foreach(item IN LISTS ATTSIM_CROSS_BUDGET_${scalar})
+    list(APPEND budget_args --budget ${item})
+  endforeach()
+  foreach(item IN LISTS ATTSIM_CROSS_GOAL_${scalar})
+    list(APPEND budget_args --goal ${item})
+  endforeach()
+  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
+    list(APPEND budget_args --forbid-double)
+  endif()
+  set(figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_${scalar}.json)
+  add_custom_command(
+    OUTPUT ${figures}
+    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
+            --scalar ${scalar} --elf $<TARGET_FILE:${program}> --map $<TARGET_FILE:${program}>.map
+            --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir} --probe $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
+            ${budget_args} --json ${figures}
+    DEPENDS ${program} attsim_size_probe_${scalar} $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
+    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar}"
+    VERBATIM)
+  add_custom_target(attsim_image_check_${scalar} ALL DEPENDS ${figures})
+
+  # The golden check, run twice (bit-identical output), where the target can run.
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/golden_${scalar}.out)
+  if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
+    find_program(ATTSIM_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+    set(run "${ATTSIM_QEMU_SYSTEM_ARM}|-M|${ATTSIM_CROSS_QEMU_MACHINE}|-nographic|-monitor|none|-serial|none"
+            "|-semihosting-config|enable=on,target=native|-kernel|$<TARGET_FILE:${program}>")
+  elseif(NOT ATTSIM_CROSS_BAREMETAL)
+    string(REPLACE ";" "|" run "${CMAKE_CROSSCOMPILING_EMULATOR};$<TARGET_FILE:${program}>")
+  else()
+    continue()  # build-only target
+  endif()
+  string(REPLACE ";" "" run "${run}")
+  add_test(NAME cross_golden_${scalar}
+           COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DOUTPUT=${output} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+  set_tests_properties(cross_golden_${scalar} PROPERTIES TIMEOUT 600)
+endforeach()

@@ -1,0 +1,23 @@
+// simulator_size_probe.cpp — one object of each part of attsim::Simulator<T>, so that the size of a
+// simulator instance and its breakdown can be read off the target's object file (`nm -S`: a symbol's
+// size is sizeof its type). Compiled for the target only; never linked into an image.
+#include "attsim/sim/simulator.hpp"
+
+#ifndef ATTSIM_PROBE_SCALAR
+#error "define ATTSIM_PROBE_SCALAR (float or double)"
+#endif
+
+using S = ATTSIM_PROBE_SCALAR;
+using Sim = attsim::Simulator<S>;
+
+extern "C" {
+Sim attsim_probe_simulator;                                   //!< the whole instance
+Sim::Dynamics attsim_probe_dynamics;                          //!< right-hand side and its parameters
+attsim::StandardTorques<S> attsim_probe_torque_set;           //!< the four torque models
+attsim::InducedMagnetization<S> attsim_probe_induced;         //!< largest torque model (K tensor)
+attsim::DipoleField<S> attsim_probe_field;                    //!< field on the orbit
+attsim::CircularOrbit<S> attsim_probe_orbit;                  //!< orbit parameters
+attsim::Rk4<attsim::StateVector<S>> attsim_probe_rk4;         //!< RK4 stage buffers
+attsim::StateVector<S> attsim_probe_state;                    //!< one state vector (x_, x_next_)
+attsim::TickClock<S> attsim_probe_clock;                      //!< time keeping
+}

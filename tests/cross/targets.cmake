@@ -1,0 +1,49 @@
+# targets.cmake — what each cross target builds, runs and must fit in (docs/integration.md).
+# Sets, for ATTSIM_CROSS_TARGET:
+#   ATTSIM_CROSS_SCALARS        scalars of the golden checkers built for the target
+#   ATTSIM_CROSS_BAREMETAL      ON for Cortex-M images (attsim::baremetal, semihosting)
+#   ATTSIM_CROSS_QEMU_MACHINE   qemu-system-arm board running the image; empty: build-only
+#   ATTSIM_CROSS_FORBID_DOUBLE  ON: a float image may not contain one double-precision helper
+#   ATTSIM_CROSS_FRAME_LIMIT    [bytes] -Wstack-usage= bound on every firmware function's frame
+#   ATTSIM_CROSS_BUDGET_<s>     "key=bytes;..." enforced on the <s> program (check_image.py keys:
+#                               text data bss state stack; stack = the step's call graph)
+#   ATTSIM_CROSS_GOAL_<s>       "key=bytes;..." the product's goals, reported as met or not met
+#   ATTSIM_CROSS_PAINTED_LIMIT  [bytes] enforced on the stack the image measures by painting (bare metal)
+#   ATTSIM_CROSS_PAINTED_GOAL   [bytes] reported against that measurement
+# Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
+# the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
+# by a regression guard (docs/integration.md lists both).
+set(ATTSIM_CROSS_BAREMETAL OFF)
+set(ATTSIM_CROSS_QEMU_MACHINE "")
+set(ATTSIM_CROSS_FORBID_DOUBLE OFF)
+set(ATTSIM_CROSS_FRAME_LIMIT 2048)
+set(ATTSIM_CROSS_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_BUDGET_double "data=0;bss=0")
+set(ATTSIM_CROSS_GOAL_float "")
+set(ATTSIM_CROSS_GOAL_double "")
+set(ATTSIM_CROSS_PAINTED_LIMIT "")
+set(ATTSIM_CROSS_PAINTED_GOAL "")
+
+if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
+  set(ATTSIM_CROSS_SCALARS float)
+  set(ATTSIM_CROSS_BAREMETAL ON)
+  set(ATTSIM_CROSS_QEMU_MACHINE mps2-an386)
+  set(ATTSIM_CROSS_FORBID_DOUBLE ON)
+  # Goals met: state, call-graph stack. Not met (guards): text, painted stack (libm's sinf/cosf frames).
+  set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=9216;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_PAINTED_GOAL 512)
+  set(ATTSIM_CROSS_PAINTED_LIMIT 1024)
+elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
+  set(ATTSIM_CROSS_SCALARS double)
+  set(ATTSIM_CROSS_BAREMETAL ON)
+  set(ATTSIM_CROSS_QEMU_MACHINE mps2-an500)
+elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m0plus")
+  set(ATTSIM_CROSS_SCALARS float)
+  set(ATTSIM_CROSS_BAREMETAL ON)
+elseif(ATTSIM_CROSS_TARGET STREQUAL "aarch64-linux-gnu" OR ATTSIM_CROSS_TARGET STREQUAL "arm-linux-gnueabihf")
+  set(ATTSIM_CROSS_SCALARS float double)
+else()
+  message(FATAL_ERROR "attsim: unknown ATTSIM_CROSS_TARGET '${ATTSIM_CROSS_TARGET}' (cortex-m4f, cortex-m7, "
+                      "cortex-m0plus, aarch64-linux-gnu, arm-linux-gnueabihf)")
+endif()
