@@ -1,0 +1,111 @@
+// comparison.cpp — see comparison.hpp.
+#include "cli/comparison.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "cli/attitude_error.hpp"
+#include "cli/firmware_run.hpp"
+
+namespace attsim::cli {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// max |E_k − E_0| / |E_0| of a series (|E_0| floored at the smallest normal, so E_0 = 0 stays finite).
+double relative_drift(const std::vector<double>& e) {
+  if (e.empty()) return 0.0;
+  const double scale = std::fmax(std::fabs(e.front()), 2.2250738585072014e-308);
+  double worst = 0.0;
+  for (double x : e) worst = std::fmax(worst, std::fabs(x - e.front()) / scale);
+  return worst;
+}
+
+}  // namespace
+
+std::vector<reference::Real> report_times(const host::Scenario& s) {
+  const std::uint64_t n = host::total_steps(s) / host::steps_per_output(s);
+  std::vector<reference::Real> t(n + 1);
+  for (std::uint64_t k = 0; k <= n; ++k) t[k] = static_cast<reference::Real>(k) * reference::Real(s.run.output_every);
+  return t;
+}
+
+reference::ReferenceRun checked_reference(const host::Scenario& s, const reference::ReferenceOptions& options,
+                                          ReferenceCheck& check) {
+  const std::vector<reference::Real> times = report_times(s);
+  reference::ReferenceRun run = reference::propagate_reference(s.params, times, options);
+  reference::ReferenceOptions tight = options;
+  tight.tolerance = options.tolerance / 100;
+  const reference::ReferenceRun fine = reference::propagate_reference(s.params, times, tight);
+  check = ReferenceCheck{};
+  check.tolerance = static_cast<double>(options.tolerance);
+  check.wall_time_s = run.wall_time_s;
+  check.tight_wall_time_s = fine.wall_time_s;
+  check.steps = run.steps;
+  check.tight_steps = fine.steps;
+  check.max_orthonormality_error =
+      static_cast<double>(std::fmax(run.max_orthonormality_error, fine.max_orthonormality_error));
+  check.self_check_angle_series.resize(times.size());
+  std::vector<double> energy(times.size());
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const double angle = static_cast<double>(attitude_error_angle(run.samples[k].C_OB, fine.samples[k].C_OB));
+    const double rate = static_cast<double>((run.samples[k].omega_BN_B - fine.samples[k].omega_BN_B).norm());
+    check.self_check_angle_series[k] = angle;
+    check.self_check_angle_rad = std::fmax(check.self_check_angle_rad, angle);
+    check.self_check_rate_rad_s = std::fmax(check.self_check_rate_rad_s, rate);
+    energy[k] = static_cast<double>(fine.samples[k].energy);
+  }
+  if (fine.energy_defined) check.energy_relative_drift = relative_drift(energy);
+  return run;
+}
+
+template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, const reference::ReferenceRun& ref) {
+  FirmwareErrors e;
+  const std::size_t n = ref.samples.size();
+  e.angle_error_rad.reserve(n);
+  e.rate_error_rad_s.reserve(n);
+  std::vector<double> energy;
+  bool energy_ok = true;
+  double sum_sq = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const FirmwareRunStatus r = run_firmware<T>(s, [&](std::uint64_t k, const Simulator<T>& sim) {
+    const reference::ReferenceSample& x = ref.samples[static_cast<std::size_t>(k)];
+    const Vec4<Real> q = sim.q_OB().template cast<Real>();
+    const double angle = static_cast<double>(attitude_error_angle(q, x.C_OB));
+    const double rate = static_cast<double>((sim.omega_BN_B().template cast<Real>() - x.omega_BN_B).norm());
+    e.angle_error_rad.push_back(angle);
+    e.rate_error_rad_s.push_back(rate);
+    e.max_angle_error_rad = std::fmax(e.max_angle_error_rad, angle);
+    e.max_rate_error_rad_s = std::fmax(e.max_rate_error_rad_s, rate);
+    sum_sq += angle * angle;
+    e.max_quaternion_norm_error = std::fmax(e.max_quaternion_norm_error, static_cast<double>(std::fabs(q.norm() - 1)));
+    T energy_k = T(0);
+    if (sim.energy(energy_k) == Status::ok) {
+      energy.push_back(static_cast<double>(energy_k));
+    } else {
+      energy_ok = false;
+    }
+    e.steps = sim.ticks();
+  });
+  e.wall_time_s = seconds_since(t0);
+  e.status = r.status;
+  if (!e.angle_error_rad.empty()) e.rms_angle_error_rad = std::sqrt(sum_sq / static_cast<double>(e.angle_error_rad.size()));
+  if (energy_ok) e.energy_relative_drift = relative_drift(energy);
+  return e;
+}
+
+template FirmwareErrors firmware_errors<float>(const host::Scenario&, const reference::ReferenceRun&);
+template FirmwareErrors firmware_errors<double>(const host::Scenario&, const reference::ReferenceRun&);
+
+Comparison compare_scenario(const host::Scenario& s, const reference::ReferenceOptions& options) {
+  Comparison c;
+  const reference::ReferenceRun ref = checked_reference(s, options, c.reference);
+  for (const reference::ReferenceSample& x : ref.samples) c.t.push_back(static_cast<double>(x.t));
+  c.double_run = firmware_errors<double>(s, ref);
+  c.float_run = firmware_errors<float>(s, ref);
+  return c;
+}
+
+}  // namespace attsim::cli

@@ -1,0 +1,16 @@
+// plots.hpp — PNG plots drawn by the matplotlib scripts in host/plots/, run as /usr/bin/python3.
+//
+// Debian's python3-matplotlib is visible to /usr/bin/python3 only, so that interpreter is used
+// explicitly. Plots are optional: when the interpreter, matplotlib or the script is missing, or the
+// script fails, the plot is skipped and a one-line note says why; the verb still succeeds.
+#pragma once
+
+#include <string>
+
+namespace attsim::cli {
+
+/// Runs host/plots/<script> with arguments (csv, png); true when png was written, else `note` says why.
+/// The script's own output goes to stderr, so stdout stays clean for --json.
+bool draw_plot(const std::string& script, const std::string& csv, const std::string& png, std::string& note);
+
+}  // namespace attsim::cli

@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""plot_compare.py CSV PNG — attitude error vs time of `attsim compare` (firmware double, float, and the
+reference self-check), log scale. Exit status 3 when matplotlib is missing, so the caller can say so."""
+import csv
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit(3)
+
+
+def main(csv_path, png_path):
+    with open(csv_path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    t = [float(r["t"]) for r in rows]
+    fig, ax = plt.subplots(figsize=(9, 5))
+    series = [("double_angle_error_rad", "firmware RK4, double"),
+              ("float_angle_error_rad", "firmware RK4, float"),
+              ("reference_self_check_rad", "reference self-check (tol vs tol/100)")]
+    for column, label in series:
+        # Zeros cannot be drawn on a log axis; they are left out of the line.
+        pts = [(ti, float(r[column])) for ti, r in zip(t, rows) if r[column] and float(r[column]) > 0]
+        if pts:
+            ax.semilogy([p[0] for p in pts], [p[1] for p in pts], label=label, linewidth=0.8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("attitude error angle [rad]")
+    ax.set_title("attsim compare: firmware against the reference")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    tmp = png_path + ".partial.png"
+    fig.savefig(tmp, dpi=110, bbox_inches="tight")
+    os.replace(tmp, png_path)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit("usage: plot_compare.py CSV PNG")
+    main(sys.argv[1], sys.argv[2])

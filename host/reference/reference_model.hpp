@@ -1,0 +1,173 @@
+// reference_model.hpp — the reference equations of motion: nine direction cosines + Euler, in Real.
+//
+// An independent formulation of MODEL.md §2 (the firmware integrates a quaternion): the state is the
+// matrix a = C_OB row by row (row i = orbital axis i in body axes) and the absolute rate omega_BN_B,
+//   ȧ_i = a_i × ω_rel,   ω_rel = ω − ω0 Ŷ_B          (Poisson: vectors fixed in O, paper 1 eqs. 1.3–1.4)
+//   A ṗ = M_x − (C − B) q r,  B q̇ = M_y − (A − C) r p,  C ṙ = M_z − (B − A) p q      (Euler)
+// with the torques of reference_torques.hpp and the dipole field B_O of MODEL.md §4 at the time t.
+// The rate is integrated scaled by rate_scale (so that every state component is of order one and one
+// tolerance fits all). Parameters come from SimulatorParams<double> as plain numbers; no firmware
+// function is called.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "attsim/sim/simulator_params.hpp"
+#include "reference/reference_torques.hpp"
+
+namespace attsim::host::reference {
+
+/// The rotation matrix (v_O = a v_B) of the quaternion (w, x, y, z) = q_OB, Hamilton, scalar first,
+/// v_O = q ⊗ v_B ⊗ q*; q is normalised here in Real, so any non-zero q will do.
+template <typename Real> Mat<Real> rotation_of_quaternion(Real w0, Real x0, Real y0, Real z0) {
+  const Real n = std::sqrt(w0 * w0 + x0 * x0 + y0 * y0 + z0 * z0);
+  const Real w = w0 / n, x = x0 / n, y = y0 / n, z = z0 / n;
+  return {{{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
+}
+
+/// Integrated state: a_ij row-major in [0, 9), omega_BN_B / rate_scale in [9, 12).
+template <typename Real> using State = std::array<Real, 12>;
+
+template <typename Real> struct ReferenceModel {
+  Vec<Real> J{};               //!< [kg m^2] A, B, C
+  Real omega0 = 0;             //!< [rad/s] orbital rate sqrt(μ/R³)
+  Real u0 = 0;                 //!< [rad] argument of latitude at t = 0
+  Real field_scale = 0;        //!< [T] B_e (R_ref / R)³
+  Real sin_i = 0, cos_i = 1;   //!< [-] of the inclination
+  bool gravity_gradient = false;  //!< torques on/off
+  bool magnet = false;
+  bool shell = false;
+  bool aero = false;
+  Vec<Real> m{};               //!< [A m^2] permanent dipole, body axes
+  Mat<Real> K{};               //!< [A m^2/T] susceptibility tensor, body axes
+  Real Q = 0;                  //!< [N] drag force
+  Vec<Real> r_cp{};            //!< [m] centre of pressure, body axes
+  Real rate_scale = 1;         //!< [rad/s] unit of the integrated rate components
+
+  /// The model of simulator parameters p (units as in SimulatorParams: SI, radians).
+  static ReferenceModel from_params(const SimulatorParams<double>& p) {
+    ReferenceModel r;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Eigen::Index e = static_cast<Eigen::Index>(i);
+      r.J[i] = Real(p.inertia(e));
+      r.m[i] = Real(p.magnet.m_B(e));
+      r.r_cp[i] = Real(p.aero.r_cp_B(e));
+      for (std::size_t j = 0; j < 3; ++j) r.K[i][j] = Real(p.shell.K(e, static_cast<Eigen::Index>(j)));
+    }
+    const Real R = Real(p.orbit.radius);
+    r.omega0 = std::sqrt(Real(p.orbit.mu) / (R * R * R));
+    r.u0 = Real(p.orbit.arg_latitude0);
+    const Real ratio = Real(p.field.reference_radius) / R;
+    r.field_scale = Real(p.field.equatorial) * ratio * ratio * ratio;
+    r.sin_i = std::sin(Real(p.orbit.inclination));
+    r.cos_i = std::cos(Real(p.orbit.inclination));
+    r.gravity_gradient = p.gravity_gradient.enabled;
+    r.magnet = p.magnet.enabled;
+    r.shell = p.shell.enabled;
+    r.aero = p.aero.enabled;
+    r.Q = Real(p.aero.force);
+    const Real w = std::sqrt(Real(p.omega_BN_B(0)) * Real(p.omega_BN_B(0)) + Real(p.omega_BN_B(1)) * Real(p.omega_BN_B(1)) +
+                             Real(p.omega_BN_B(2)) * Real(p.omega_BN_B(2)));
+    r.rate_scale = w > r.omega0 ? w : r.omega0;
+    return r;
+  }
+
+  /// The initial state of p: a from q_OB (normalised here, in Real), the rate scaled.
+  State<Real> initial_state(const SimulatorParams<double>& p) const {
+    const Mat<Real> a = rotation_of_quaternion<Real>(Real(p.q_OB(0)), Real(p.q_OB(1)), Real(p.q_OB(2)), Real(p.q_OB(3)));
+    State<Real> s{};
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) s[3 * i + j] = a[i][j];
+    for (std::size_t i = 0; i < 3; ++i) s[9 + i] = Real(p.omega_BN_B(static_cast<Eigen::Index>(i))) / rate_scale;
+    return s;
+  }
+
+  static Dcm<Real> dcm(const State<Real>& s) {
+    return {{{s[0], s[1], s[2]}, {s[3], s[4], s[5]}, {s[6], s[7], s[8]}}};
+  }
+
+  Vec<Real> rate(const State<Real>& s) const { return {s[9] * rate_scale, s[10] * rate_scale, s[11] * rate_scale}; }
+
+  /// Whether a field-dependent torque is on.
+  bool magnetic() const { return magnet || shell; }
+
+  /// B_O [T] at time t: B_e (R_ref/R)³ (sin i cos u, cos i, −2 sin i sin u), u = u0 + ω0 t.
+  Vec<Real> field_orbital(Real t) const {
+    const Real u = u0 + omega0 * t;
+    return {field_scale * sin_i * std::cos(u), field_scale * cos_i, Real(-2) * field_scale * sin_i * std::sin(u)};
+  }
+
+  /// Sum of the enabled torques [N m] at attitude a and time t.
+  Vec<Real> torque(const Dcm<Real>& a, Real t) const {
+    Vec<Real> M{};
+    auto add = [&M](const Vec<Real>& v) {
+      for (std::size_t i = 0; i < 3; ++i) M[i] += v[i];
+    };
+    if (gravity_gradient) add(gravity_gradient_torque<Real>(a, J, omega0));
+    if (aero) add(aerodynamic_torque<Real>(a, Q, r_cp));
+    if (magnetic()) {
+      const Vec<Real> B = to_body<Real>(a, field_orbital(t));
+      if (magnet) add(dipole_torque<Real>(m, B));
+      if (shell) add(induced_torque<Real>(K, B));
+    }
+    return M;
+  }
+
+  /// ds/dt at (s, t): Poisson equations for the rows of a, Euler's equations for the rate.
+  void operator()(const State<Real>& s, State<Real>& ds, Real t) const {
+    const Dcm<Real> a = dcm(s);
+    const Vec<Real> w = rate(s);
+    const Vec<Real> wr = {w[0] - omega0 * a[1][0], w[1] - omega0 * a[1][1], w[2] - omega0 * a[1][2]};
+    for (std::size_t i = 0; i < 3; ++i) {
+      ds[3 * i + 0] = a[i][1] * wr[2] - a[i][2] * wr[1];
+      ds[3 * i + 1] = a[i][2] * wr[0] - a[i][0] * wr[2];
+      ds[3 * i + 2] = a[i][0] * wr[1] - a[i][1] * wr[0];
+    }
+    const Vec<Real> M = torque(a, t);
+    ds[9] = (M[0] - (J[2] - J[1]) * w[1] * w[2]) / (J[0] * rate_scale);
+    ds[10] = (M[1] - (J[0] - J[2]) * w[2] * w[0]) / (J[1] * rate_scale);
+    ds[11] = (M[2] - (J[1] - J[0]) * w[0] * w[1]) / (J[2] * rate_scale);
+  }
+
+  /// True when E below is a first integral: no field torque, or a field constant in O (sin i = 0).
+  bool jacobi_defined() const { return !magnetic() || std::fabs(sin_i) < Real(1e-15); }
+
+  /// The Jacobi integral E [J] of MODEL.md §5 (only the enabled torques' potentials).
+  Real jacobi(const State<Real>& s, Real t) const {
+    const Dcm<Real> a = dcm(s);
+    const Vec<Real> w = rate(s);
+    Real E = 0;
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Real wr = w[j] - omega0 * a[1][j];
+      E += Real(0.5) * J[j] * wr * wr - Real(0.5) * omega0 * omega0 * J[j] * a[1][j] * a[1][j];
+      if (gravity_gradient) E += Real(1.5) * omega0 * omega0 * J[j] * a[2][j] * a[2][j];
+      if (aero) E += Q * r_cp[j] * a[0][j];
+    }
+    if (magnetic()) {
+      const Vec<Real> B = to_body<Real>(a, field_orbital(t));
+      for (std::size_t i = 0; i < 3; ++i) {
+        if (magnet) E -= m[i] * B[i];
+        if (shell)
+          for (std::size_t j = 0; j < 3; ++j) E -= Real(0.5) * B[i] * K[i][j] * B[j];
+      }
+    }
+    return E;
+  }
+};
+
+/// Largest |(a aᵀ − I)_ij|: how far the integrated direction cosines are from orthonormal.
+template <typename Real> Real orthonormality_error(const Dcm<Real>& a) {
+  Real worst = 0;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      const Real d = a[i][0] * a[j][0] + a[i][1] * a[j][1] + a[i][2] * a[j][2] - (i == j ? Real(1) : Real(0));
+      worst = std::fabs(d) > worst ? std::fabs(d) : worst;
+    }
+  return worst;
+}
+
+}  // namespace attsim::host::reference

@@ -1,0 +1,81 @@
+// reference_propagator.cpp — see reference_propagator.hpp.
+#include "reference/reference_propagator.hpp"
+
+#include <chrono>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "reference/reference_model.hpp"
+
+namespace attsim::host::reference {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using StateR = State<Real>;
+using Stepper = odeint::runge_kutta_fehlberg78<StateR, Real, StateR, Real>;
+using Controlled = odeint::controlled_runge_kutta<Stepper>;
+using ErrorChecker = Controlled::error_checker_type;
+
+/// The model with a count of its evaluations.
+struct CountingSystem {
+  const ReferenceModel<Real>* model;
+  std::size_t* evaluations;
+  void operator()(const StateR& s, StateR& ds, Real t) const {
+    ++*evaluations;
+    (*model)(s, ds, t);
+  }
+};
+
+ReferenceSample sample_of(const ReferenceModel<Real>& m, const StateR& s, Real t) {
+  ReferenceSample r;
+  r.t = t;
+  for (Eigen::Index i = 0; i < 3; ++i)
+    for (Eigen::Index j = 0; j < 3; ++j) r.C_OB(i, j) = s[static_cast<std::size_t>(3 * i + j)];
+  const Vec<Real> w = m.rate(s);
+  r.omega_BN_B = Vec3<Real>(w[0], w[1], w[2]);
+  r.energy = m.jacobi(s, t);
+  return r;
+}
+
+}  // namespace
+
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
+                                 const ReferenceOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  ReferenceRun run;
+  run.energy_defined = model.jacobi_defined();
+  run.samples.reserve(times.size());
+  StateR s = model.initial_state(p);
+  std::size_t k = 0;
+  // Times at t = 0 are observed from the initial state directly (integrate_times starts there too).
+  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  if (k < times.size()) {
+    std::vector<Real> t_obs;
+    t_obs.reserve(times.size() - k + 1);
+    t_obs.push_back(Real(0));
+    t_obs.insert(t_obs.end(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
+    CountingSystem sys{&model, &run.evaluations};
+    Controlled stepper{ErrorChecker(options.tolerance, options.tolerance)};
+    bool first = true;
+    run.steps = odeint::integrate_times(stepper, sys, s, t_obs.begin(), t_obs.end(), options.initial_step,
+                                        [&](const StateR& x, Real t) {
+                                          if (first) {  // the t = 0 entry added above
+                                            first = false;
+                                            return;
+                                          }
+                                          run.samples.push_back(sample_of(model, x, t));
+                                        });
+  }
+  for (const ReferenceSample& r : run.samples) {
+    Dcm<Real> a{};
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) a[i][j] = r.C_OB(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    const Real e = orthonormality_error(a);
+    if (e > run.max_orthonormality_error) run.max_orthonormality_error = e;
+  }
+  run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace attsim::host::reference

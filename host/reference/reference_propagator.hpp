@@ -1,0 +1,49 @@
+// reference_propagator.hpp — the high-accuracy reference: ReferenceModel integrated by Boost.Odeint.
+//
+// Method: Runge–Kutta–Fehlberg 7(8) with step-size control (odeint's controlled_runge_kutta), in long
+// double (64-bit mantissa), absolute = relative tolerance on the scaled state (every component is of
+// order one, see reference_model.hpp). States at the report times come from integrate_times, which
+// ends a step exactly on each report time. Its own accuracy is not assumed: compare/converge rerun it
+// at a 100× tighter tolerance (the self-check) and report the difference.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "attsim/core/types.hpp"
+#include "attsim/sim/simulator_params.hpp"
+
+namespace attsim::host::reference {
+
+using Real = long double;  //!< the reference's scalar
+
+/// Tolerances and limits of a reference run.
+struct ReferenceOptions {
+  Real tolerance = 1e-16L;          //!< absolute = relative error per step, scaled state
+  Real initial_step = 0.1L;         //!< [s] first trial step (the controller adapts it)
+};
+
+/// The reference state at one report time.
+struct ReferenceSample {
+  Real t = 0;                       //!< [s]
+  Mat3<Real> C_OB;                  //!< [-] direction cosines as integrated (v_O = C_OB v_B)
+  Vec3<Real> omega_BN_B;            //!< [rad/s] absolute rate, body axes
+  Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined)
+};
+
+/// A reference run at the report times.
+struct ReferenceRun {
+  std::vector<ReferenceSample> samples;  //!< one per requested time, in order
+  bool energy_defined = false;           //!< E is a first integral of this model
+  std::size_t steps = 0;                 //!< accepted steps
+  std::size_t evaluations = 0;           //!< right-hand side evaluations
+  Real max_orthonormality_error = 0;     //!< max over samples of max |C Cᵀ − I|
+  double wall_time_s = 0;                //!< [s] wall-clock time of the integration
+};
+
+/// Integrates the reference model of p from t = 0 (p.t0 is ignored) and samples it at `times`
+/// (ascending, >= 0, [s]).
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
+                                 const ReferenceOptions& options = {});
+
+}  // namespace attsim::host::reference
