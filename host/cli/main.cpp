@@ -12,7 +12,7 @@ namespace attsim::cli {
 void add_scenario_command(CLI::App& app);  // scenario_command.cpp
 void add_simulate_command(CLI::App& app);  // simulate_command.cpp
 void add_compare_command(CLI::App& app);   // compare_command.cpp
-// void add_converge_command(CLI::App& app);  // converge_command.cpp
+void add_converge_command(CLI::App& app);  // converge_command.cpp
 }  // namespace attsim::cli
 
 int main(int argc, char** argv) {
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   attsim::cli::add_scenario_command(app);
   attsim::cli::add_simulate_command(app);
   attsim::cli::add_compare_command(app);
-  // attsim::cli::add_converge_command(app);
+  attsim::cli::add_converge_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -254,6 +254,8 @@ std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioFo
   if (!is_finite(p.orbit.mu)) return "orbit.mu";
   if (!is_finite(p.field.equatorial)) return "field.equatorial_T";
   if (!is_finite(p.field.reference_radius)) return "field.reference_radius";
+  const double ratio = p.field.reference_radius / p.orbit.radius;
+  if (!std::isfinite(p.field.equatorial * ratio * ratio * ratio)) return "field.reference_radius";
   if (!all_finite(p.magnet.m_B)) return "torques.magnet.dipole";
   if (!all_finite(p.shell.K)) {
     switch (f.shell) {
