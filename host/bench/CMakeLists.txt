@@ -1,0 +1,24 @@
+# host/bench — performance (docs/performance.md), built only with -DATTSIM_BUILD_BENCH=ON (make bench):
+#   attsim_bench_step            Google Benchmark: ns per RK4 step, attsim vs Boost.Odeint vs plain
+#   attsim_bench_work_precision  attitude error against the reference vs cost, dt over two decades
+#   attsim_bench_flops           floating-point operations of one step, counted by an instrumented scalar
+#   attsim_insn_count            qemu TCG plugin counting guest instructions between two markers
+# The Cortex-M images the plugin counts are a separate CMake project (host/bench/target), and
+# bench_report.py runs everything and writes out/bench.json.
+option(ATTSIM_BUILD_BENCH "Build the benchmarks of host/bench (make bench)" OFF)
+if(NOT ATTSIM_BUILD_BENCH)
+  return()
+endif()
+
+find_package(benchmark CONFIG REQUIRED)  # Debian: libbenchmark-dev
+find_path(ATTSIM_BENCH_ODEINT_INCLUDE_DIR boost/numeric/odeint.hpp REQUIRED)  # Debian: libboost-dev
+
+add_library(attsim_bench_common INTERFACE)
+target_include_directories(attsim_bench_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/host/src)
+target_include_directories(attsim_bench_common SYSTEM INTERFACE ${ATTSIM_BENCH_ODEINT_INCLUDE_DIR})
+target_link_libraries(attsim_bench_common INTERFACE attsim::firmware)
+
+add_executable(attsim_bench_step step_benchmarks.cpp)
+target_link_libraries(attsim_bench_step PRIVATE attsim_bench_common benchmark::benchmark)
+target_compile_options(attsim_bench_step PRIVATE ${ATTSIM_WARNINGS})

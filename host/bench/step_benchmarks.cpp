@@ -1,0 +1,157 @@
+// step_benchmarks.cpp — ns per RK4 step on the host: attsim, Boost.Odeint and the plain implementation.
+//
+// Benchmarks are named <implementation>/<scalar>/<mix> (e.g. attsim/double/all); one iteration is one
+// RK4 step of the case's dt with the quaternion renormalised, so Google Benchmark's time per iteration
+// is the time per step [ns]. Before timing, the three implementations are run side by side for
+// `agreement_steps` steps and must agree (the comparison is only fair if they compute the same thing);
+// the program exits non-zero otherwise. A scalar-throughput probe (scalar/flops) gives the machine's
+// rate of independent scalar multiply-adds, the denominator of the flop floor (docs/performance.md).
+// Run by host/bench/bench_report.py (make bench) with repetitions; any Google Benchmark flag works.
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "bench_cases.hpp"
+#include "odeint_runner.hpp"
+#include "plain_model.hpp"
+#include "attsim/sim/simulator.hpp"
+
+namespace {
+
+using attsim::host::bench::TorqueMix;
+
+constexpr int agreement_steps = 2000;  //!< steps of the side-by-side check (200 s of the default)
+
+/// attsim's simulator as the benchmarks drive it.
+template <typename T> struct AttsimRunner {
+  attsim::Simulator<T> sim;
+  explicit AttsimRunner(const attsim::SimulatorParams<T>& p) { sim.init(p); }
+  void step() { sim.step(1); }
+  const attsim::StateVector<T>& state() const { return sim.state(); }
+};
+
+template <typename T> attsim::Simulator<T> initialised(const attsim::SimulatorParams<T>& p) {
+  attsim::Simulator<T> sim;
+  sim.init(p);
+  return sim;
+}
+
+/// One step per iteration of implementation R on the case `mix`, scalar T.
+template <typename T, typename Runner> void run_steps(benchmark::State& state, Runner runner) {
+  for (auto _ : state) {
+    runner.step();
+    benchmark::DoNotOptimize(runner.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+template <typename T> void attsim_case(benchmark::State& state, TorqueMix mix) {
+  run_steps<T>(state, AttsimRunner<T>(attsim::host::bench::bench_params<T>(mix)));
+}
+
+template <typename T> void odeint_case(benchmark::State& state, TorqueMix mix) {
+  const attsim::SimulatorParams<T> p = attsim::host::bench::bench_params<T>(mix);
+  const attsim::Simulator<T> sim = initialised(p);
+  run_steps<T>(state, attsim::host::bench::OdeintRunner<T>(sim, p.dt));
+}
+
+template <typename T> void plain_case(benchmark::State& state, TorqueMix mix) {
+  run_steps<T>(state, attsim::host::bench::PlainModel<T>(attsim::host::bench::bench_params<T>(mix)));
+}
+
+// An asm operand that keeps a double in a floating-point register.
+#if defined(__x86_64__) || defined(__i386__)
+#define ATTSIM_FP_REGISTER(x) "+x"(x)
+#elif defined(__aarch64__)
+#define ATTSIM_FP_REGISTER(x) "+w"(x)
+#else
+#define ATTSIM_FP_REGISTER(x) "+g"(x)
+#endif
+
+/// Machine probe: 12 independent chains of v = v * a + b (one multiply, one add each) in double, each
+/// held in its own register by an empty asm, so the compiler can neither vectorise nor fuse them.
+void scalar_flops(benchmark::State& state) {
+  constexpr int chains = 12;
+  constexpr int rounds = 256;
+  double v[chains];
+  for (int i = 0; i < chains; ++i) v[i] = 1.0 + i;
+  double a = 0.999999, b = 1e-7;
+  for (auto _ : state) {
+    double v0 = v[0], v1 = v[1], v2 = v[2], v3 = v[3], v4 = v[4], v5 = v[5];
+    double v6 = v[6], v7 = v[7], v8 = v[8], v9 = v[9], v10 = v[10], v11 = v[11];
+    for (int r = 0; r < rounds; ++r) {
+#define ATTSIM_CHAIN(x) x = x * a + b; __asm__ volatile("" : ATTSIM_FP_REGISTER(x))
+      ATTSIM_CHAIN(v0); ATTSIM_CHAIN(v1); ATTSIM_CHAIN(v2); ATTSIM_CHAIN(v3); ATTSIM_CHAIN(v4);
+      ATTSIM_CHAIN(v5); ATTSIM_CHAIN(v6); ATTSIM_CHAIN(v7); ATTSIM_CHAIN(v8); ATTSIM_CHAIN(v9);
+      ATTSIM_CHAIN(v10); ATTSIM_CHAIN(v11);
+#undef ATTSIM_CHAIN
+      __asm__ volatile("" : ATTSIM_FP_REGISTER(a), ATTSIM_FP_REGISTER(b));
+    }
+    v[0] = v0; v[1] = v1; v[2] = v2; v[3] = v3; v[4] = v4; v[5] = v5;
+    v[6] = v6; v[7] = v7; v[8] = v8; v[9] = v9; v[10] = v10; v[11] = v11;
+    benchmark::DoNotOptimize(v);
+  }
+  // 2 flops per chain per round: Google Benchmark's items/s is then flops/s.
+  state.SetItemsProcessed(state.iterations() * rounds * chains * 2);
+}
+
+/// Largest |difference| between two state vectors.
+template <typename A, typename B> double max_diff(const A& a, const B& b) {
+  double m = 0;
+  for (int i = 0; i < 7; ++i) m = std::fmax(m, std::fabs(double(a(i)) - double(b(i))));
+  return m;
+}
+
+/// The three implementations agree on `mix` in scalar T within tol; prints the differences.
+template <typename T> bool agree(TorqueMix mix, double tol) {
+  const attsim::SimulatorParams<T> p = attsim::host::bench::bench_params<T>(mix);
+  AttsimRunner<T> a(p);
+  attsim::host::bench::OdeintRunner<T> o(a.sim, p.dt);
+  attsim::host::bench::PlainModel<T> q(p);
+  for (int i = 0; i < agreement_steps; ++i) {
+    a.step();
+    o.step();
+    q.step();
+  }
+  const double d_odeint = max_diff(a.state(), o.state());
+  const double d_plain = max_diff(a.state(), q.state());
+  const bool ok = d_odeint <= tol && d_plain <= tol && a.sim.faulted() == false;
+  std::printf("agreement after %d steps, %s/%s: |attsim - odeint| = %.2e, |attsim - plain| = %.2e (tol %.0e) %s\n",
+              agreement_steps, sizeof(T) == 4 ? "float" : "double", attsim::host::bench::mix_name(mix), d_odeint,
+              d_plain, tol, ok ? "ok" : "FAILED");
+  return ok;
+}
+
+template <typename T> void register_all(const char* scalar) {
+  for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
+    const std::string suffix = std::string("/") + scalar + "/" + attsim::host::bench::mix_name(mix);
+    benchmark::RegisterBenchmark(("attsim" + suffix).c_str(), attsim_case<T>, mix);
+    benchmark::RegisterBenchmark(("odeint" + suffix).c_str(), odeint_case<T>, mix);
+    benchmark::RegisterBenchmark(("plain" + suffix).c_str(), plain_case<T>, mix);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool ok = true;
+  for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
+    ok = agree<double>(mix, 1e-12) && ok;
+    ok = agree<float>(mix, 1e-4) && ok;
+  }
+  if (!ok) {
+    std::fprintf(stderr, "attsim_bench_step: the implementations disagree; not timing them\n");
+    return 1;
+  }
+  std::fflush(stdout);
+  register_all<double>("double");
+  register_all<float>("float");
+  benchmark::RegisterBenchmark("scalar/flops", scalar_flops);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
