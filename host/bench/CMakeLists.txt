@@ -22,3 +22,8 @@ target_link_libraries(attsim_bench_common INTERFACE attsim::firmware)
 add_executable(attsim_bench_step step_benchmarks.cpp)
 target_link_libraries(attsim_bench_step PRIVATE attsim_bench_common benchmark::benchmark)
 target_compile_options(attsim_bench_step PRIVATE ${ATTSIM_WARNINGS})
+
+# The qemu TCG plugin (a shared object qemu dlopens; C, no qemu headers needed).
+add_library(attsim_insn_count MODULE insn_count_plugin.c)
+set_target_properties(attsim_insn_count PROPERTIES C_VISIBILITY_PRESET hidden PREFIX lib)
+target_compile_options(attsim_insn_count PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)

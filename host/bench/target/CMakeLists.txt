@@ -1,0 +1,38 @@
+# host/bench/target — the bare-metal benchmark images counted under qemu (docs/performance.md).
+#
+# A project of its own, configured with a bare-metal toolchain file (make bench does this):
+#   cmake -S host/bench/target -B build/bench-m4f --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_SCALAR=float
+#   cmake -S host/bench/target -B build/bench-m7  --toolchain toolchains/cortex-m7.cmake  -DATTSIM_BENCH_SCALAR=double
+# It builds the firmware exactly as the cross checks do (attsim::firmware, the project's warnings and
+# embedded flags) and links the project's bare-metal support (toolchains/baremetal: startup, linker
+# script, semihosting); the image is attsim_bench_image.elf.
+cmake_minimum_required(VERSION 3.20)
+project(attsim_bench_target VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  message(FATAL_ERROR "host/bench/target builds bare-metal images: configure it with toolchains/cortex-m4f.cmake "
+                      "or toolchains/cortex-m7.cmake")
+endif()
+set(ATTSIM_BENCH_SCALAR float CACHE STRING "Scalar of the benchmark image (float or double)")
+set_property(CACHE ATTSIM_BENCH_SCALAR PROPERTY STRINGS float double)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)  # the cross checks' build type
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+get_filename_component(attsim_root ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
+add_subdirectory(${attsim_root}/firmware firmware)
+add_subdirectory(${attsim_root}/toolchains/baremetal baremetal)
+target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sections)
+
+add_executable(attsim_bench_image bench_image.cpp)
+set_target_properties(attsim_bench_image PROPERTIES LINKER_LANGUAGE C SUFFIX .elf)
+target_include_directories(attsim_bench_image PRIVATE ${attsim_root}/host/bench ${attsim_root}/host/src)
+target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_SCALAR=${ATTSIM_BENCH_SCALAR}
+                           ${ATTSIM_FIRMWARE_DEFINITIONS})
+target_compile_options(attsim_bench_image PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}
+                       -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+target_link_libraries(attsim_bench_image PRIVATE attsim::firmware attsim::baremetal)
+target_link_options(attsim_bench_image PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:attsim_bench_image>.map)

@@ -1,0 +1,111 @@
+// bench_image.cpp — the bare-metal benchmark image: intervals of work between marks, for the qemu plugin.
+//
+// Built for Cortex-M4F in float and Cortex-M7 in double (ATTSIM_BENCH_SCALAR, host/bench/target). For
+// every case of host/bench/bench_cases.hpp it initialises a simulator, takes a few warm-up steps, then
+// brackets `steps` steps of Simulator::step (one call of step(steps)) and `steps` right-hand-side
+// evaluations between calls of attsim_bench_mark(). The plugin (insn_count_plugin.c) records the
+// instruction counter at each mark; this image prints, over semihosting, what each interval held:
+//   "interval <first mark index> <kind> <case> <repetitions>"
+// with kind "step" (instructions / repetitions = per RK4 step, renormalisation and checks included),
+// "rhs" (per evaluation of sys(x, dxdt, t)) or "empty" (two marks back to back: the marks' own cost,
+// subtracted by bench_report.py). Exit status 0 when every simulator step succeeded.
+#include <cstdint>
+
+#include "attsim/sim/simulator.hpp"
+#include "attsim_baremetal/semihosting.h"
+#include "bench_cases.hpp"
+
+#ifndef ATTSIM_BENCH_SCALAR
+#error "define ATTSIM_BENCH_SCALAR (float or double)"
+#endif
+
+using Scalar = ATTSIM_BENCH_SCALAR;
+using attsim::host::bench::TorqueMix;
+
+extern "C" {
+/// The marker the plugin hooks: an empty function that is always called, never inlined.
+__attribute__((noinline, used)) void attsim_bench_mark(void) { __asm__ volatile("" ::: "memory"); }
+}
+
+namespace {
+
+constexpr std::uint32_t warmup_steps = 8;     //!< [-] steps before counting (first-touch effects)
+constexpr std::uint32_t counted_steps = 100;  //!< [-] steps per counted interval
+unsigned next_mark = 0;                       //!< index of the next mark (the plugin numbers them alike)
+
+void mark() {
+  attsim_bench_mark();
+  ++next_mark;
+}
+
+/// Decimal text of n into buf (at least 11 chars); returns buf.
+char* decimal(std::uint32_t n, char* buf) {
+  char tmp[11];
+  int len = 0;
+  do {
+    tmp[len++] = static_cast<char>('0' + n % 10u);
+    n /= 10u;
+  } while (n != 0u);
+  for (int i = 0; i < len; ++i) buf[i] = tmp[len - 1 - i];
+  buf[len] = '\0';
+  return buf;
+}
+
+/// Prints "interval <first> <kind> <name> <repetitions>\n".
+void report(unsigned first, const char* kind, const char* name, std::uint32_t repetitions) {
+  char number[11];
+  semihosting_write0("interval ");
+  semihosting_write0(decimal(first, number));
+  semihosting_write0(" ");
+  semihosting_write0(kind);
+  semihosting_write0(" ");
+  semihosting_write0(name);
+  semihosting_write0(" ");
+  semihosting_write0(decimal(repetitions, number));
+  semihosting_write0("\n");
+}
+
+attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
+
+/// Counts the step and the right-hand side of one case; false when a step failed.
+bool run_case(TorqueMix mix) {
+  if (sim.init(attsim::host::bench::bench_params<Scalar>(mix)) != attsim::Status::ok) return false;
+  if (sim.step(warmup_steps) != attsim::Status::ok) return false;
+
+  unsigned first = next_mark;
+  mark();
+  const attsim::Status s = sim.step(counted_steps);
+  mark();
+  report(first, "step", attsim::host::bench::mix_name(mix), counted_steps);
+
+  // The right-hand side alone, at the current state: what one of the four RK stages costs.
+  const attsim::StateVector<Scalar> x = sim.state();
+  attsim::StateVector<Scalar> dxdt;
+  const Scalar t = sim.time();
+  first = next_mark;
+  mark();
+  for (std::uint32_t i = 0; i < counted_steps; ++i) {
+    sim.dynamics()(x, dxdt, t);
+    __asm__ volatile("" : : "r"(&dxdt), "r"(&x) : "memory");  // each evaluation is kept and redone
+  }
+  mark();
+  report(first, "rhs", attsim::host::bench::mix_name(mix), counted_steps);
+  return s == attsim::Status::ok;
+}
+
+}  // namespace
+
+int main() {
+  semihosting_write0(sizeof(Scalar) == 4 ? "attsim bench image: float\n" : "attsim bench image: double\n");
+  const unsigned first = next_mark;
+  mark();
+  mark();
+  report(first, "empty", "none", 1);
+  bool ok = true;
+  for (TorqueMix mix : {TorqueMix::none, TorqueMix::gg, TorqueMix::magnet, TorqueMix::shell, TorqueMix::aero,
+                        TorqueMix::all, TorqueMix::all_inclined}) {
+    ok = run_case(mix) && ok;
+  }
+  semihosting_write0(ok ? "attsim bench image: done\n" : "attsim bench image: a step failed\n");
+  return ok ? 0 : 1;
+}
