@@ -421,7 +421,8 @@ void read_initial(Context& ctx, TableReader& root, Scenario& sc) {
   sc.form.rate_value = t.vector<3>(relative ? "rate_rel" : "rate_abs");
   p.omega_BN_B = vec3(sc.form.rate_value);
   // omega_BN_B = omega_BO_B + ω0 Ŷ_B (Ŷ_B the second row of C_OB); the orbit has been read already.
-  if (relative && have_attitude) {
+  // With an unusable attitude or orbit the rate is left as written, for validation to name the cause.
+  if (relative && have_attitude && p.orbit.validate() == Status::ok) {
     p.omega_BN_B = vec3(sc.form.rate_value) + p.orbit.rate() * Vec3<double>(C_OB.row(1).transpose());
   }
 }

@@ -1,0 +1,4 @@
+# tests/host/scenario — the strict scenario loader and writer.
+attsim_add_test(host_scenario_loader_test scenario_loader_test.cpp LIBS attsim_host_scenario)
+target_compile_definitions(host_scenario_loader_test PRIVATE
+  ATTSIM_BAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
