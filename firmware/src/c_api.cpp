@@ -190,6 +190,9 @@ const char* attsim_status_message(attsim_status s) { return attsim::status_messa
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out) {            \
     return read<T>(sim, out, [&](const attsim::Simulator<T>& m) {                                      \
       const attsim::TorqueTelemetry<T> tt = m.torques();                                               \
+      if (!attsim::all_finite(tt.gravity_gradient) || !attsim::all_finite(tt.magnet) ||                \
+          !attsim::all_finite(tt.shell) || !attsim::all_finite(tt.aero) || !attsim::all_finite(tt.total)) \
+        return ATTSIM_NON_FINITE_STATE; /* overflow at this state: nothing written */                  \
       copy3<T>(tt.gravity_gradient, out->gravity_gradient);                                            \
       copy3<T>(tt.magnet, out->magnet);                                                                \
       copy3<T>(tt.shell, out->shell);                                                                  \

@@ -23,7 +23,7 @@ constexpr StatusText kStatusText[] = {
     {"zero_shell_axis", "the induced-magnetization shell axis is the zero vector"},
     {"asymmetric_susceptibility", "the susceptibility tensor is not symmetric"},
     {"negative_drag_force", "the drag force is negative"},
-    {"non_finite_state", "the step would produce a non-finite state; the state is unchanged"},
+    {"non_finite_state", "a step or a read-out would produce a non-finite value; nothing was changed"},
     {"null_argument", "a required pointer argument is null"},
     {"not_initialised", "the simulator has not been initialised successfully"},
     {"simulator_faulted", "a previous step failed; initialise the simulator again"},

@@ -31,3 +31,4 @@ target_compile_options(firmware_c_api_c_program PRIVATE -std=c99 -Wall -Wextra -
 set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
+attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)

@@ -95,8 +95,10 @@ const char* attsim_status_message(attsim_status s);
   attsim_status attsim_get_rate_##S(const attsim_sim_##S* sim, T omega_BN_B[3]);                      \
   attsim_status attsim_get_angles_##S(const attsim_sim_##S* sim, T angles[3]);                        \
   attsim_status attsim_get_time_##S(const attsim_sim_##S* sim, T* t);                                 \
-  /* Jacobi integral [J]; ATTSIM_ENERGY_UNDEFINED on an inclined orbit with magnetic torques. */     \
+  /* Jacobi integral [J]; ATTSIM_ENERGY_UNDEFINED on an inclined orbit with magnetic torques,        \
+     ATTSIM_NON_FINITE_STATE (nothing written) when it overflows at this state. */                    \
   attsim_status attsim_get_energy_##S(const attsim_sim_##S* sim, T* energy);                          \
+  /* Each torque at the current state; ATTSIM_NON_FINITE_STATE (nothing written) when one overflows. */ \
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out);
 
 ATTSIM_DECLARE_C_API(f, float, 48)

@@ -19,7 +19,7 @@ enum class Status : int {
   zero_shell_axis,               //!< the induced-magnetization shell axis is the zero vector
   asymmetric_susceptibility,     //!< the susceptibility tensor K is not symmetric
   negative_drag_force,           //!< the drag force Q is < 0
-  non_finite_state,              //!< a step would produce a non-finite state (state left unchanged)
+  non_finite_state,              //!< a step (or read-out) would give a non-finite value (nothing changed)
   null_argument,                 //!< a required pointer argument is null (C API)
   not_initialised,               //!< the simulator was not successfully initialised (C API)
   simulator_faulted,             //!< a previous step failed; re-initialise before stepping again

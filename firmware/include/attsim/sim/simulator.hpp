@@ -6,10 +6,14 @@
 //          attsim::Vec4<float> q = sim.q_OB();
 // step(n) is all-or-nothing: either n steps are taken, or the state, the time and the tick count are
 // left exactly as they were and the error is returned (and latched: later steps return
-// simulator_faulted until init() is called again).
+// simulator_faulted until init() is called again). A step fails with non_finite_state when the new
+// state, the quaternion's norm before renormalisation, or the time at the end of the call would not be
+// a finite number.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
@@ -67,15 +71,22 @@ template <typename T> class Simulator {
     if (!initialised_) return Status::not_initialised;
     if (faulted_) return Status::simulator_faulted;
     if (n > max_steps_per_call) return Status::step_count_too_large;
+    // |t0 + k dt| is largest at an end of [ticks, ticks + n], and the start is finite: check the end.
+    if (!is_finite(clock_.t0 + static_cast<T>(clock_.ticks + n) * clock_.dt)) {
+      faulted_ = true;
+      return Status::non_finite_state;
+    }
     const StateVector<T> x_start = x_;
     const std::uint64_t ticks_start = clock_.ticks;
     for (std::uint32_t i = 0; i < n; ++i) {
       StateVector<T> x_next;
       stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
       Vec4<T> q = x_next.template head<4>();
-      q /= q.norm();
+      const T q_norm2 = q.squaredNorm();  // outside the normal range, q / |q| is zero or inaccurate
+      q /= std::sqrt(q_norm2);
       x_next.template head<4>() = q;
-      if (!all_finite(x_next)) {
+      if (!all_finite(x_next) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
+          !(q_norm2 <= std::numeric_limits<T>::max())) {
         x_ = x_start;
         clock_.ticks = ticks_start;
         faulted_ = true;
@@ -103,11 +114,14 @@ template <typename T> class Simulator {
   /// omega_BO_B [rad/s], the rate relative to the orbital frame.
   Vec3<T> omega_BO_B() const noexcept { return sys_.relative_rate(x_, sys_.context(x_, time())); }
 
-  /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral.
+  /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral,
+  /// non_finite_state (out untouched) when it overflows at this state.
   Status energy(T& out) const noexcept {
     if (!initialised_) return Status::not_initialised;
     if (!jacobi_integral_defined(sys_)) return Status::energy_undefined;
-    out = jacobi_integral(sys_, x_, time());
+    const T e = jacobi_integral(sys_, x_, time());
+    if (!is_finite(e)) return Status::non_finite_state;
+    out = e;
     return Status::ok;
   }
 

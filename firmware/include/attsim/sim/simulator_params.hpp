@@ -44,6 +44,9 @@ template <typename T> inline Status validate(const SimulatorParams<T>& p) noexce
   Status s = p.orbit.validate();
   if (s != Status::ok) return s;
   if ((s = p.field.validate()) != Status::ok) return s;
+  // The field's scale B_e (R_ref/R)³ overflows when R_ref / R is huge although both are finite.
+  if (!is_finite(DipoleField<T>(p.field, p.orbit.radius, p.orbit.inclination).magnitude_scale()))
+    return Status::non_finite_parameter;
   if ((s = p.gravity_gradient.validate()) != Status::ok) return s;
   if ((s = p.magnet.validate()) != Status::ok) return s;
   if ((s = p.shell.validate()) != Status::ok) return s;
