@@ -2,6 +2,7 @@
 #include "cli/plots.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -18,22 +19,24 @@ extern char** environ;
 
 namespace attsim::cli {
 namespace {
-constexpr const char* kPython = "/usr/bin/python3";  //!< the interpreter that sees Debian's matplotlib
+constexpr const char* kDefaultPython = "/usr/bin/python3";  //!< the interpreter that sees Debian's matplotlib
 constexpr int kNoMatplotlib = 3;                     //!< the scripts' exit status when matplotlib is missing
 }  // namespace
 
 bool draw_plot(const std::string& script, const std::string& csv, const std::string& png, std::string& note) {
   const std::string path = std::string(ATTSIM_PLOTS_DIR) + "/" + script;
+  const char* env = std::getenv("ATTSIM_PYTHON");
+  const std::string python = env && *env ? env : kDefaultPython;
   std::error_code ec;
-  if (access(kPython, X_OK) != 0) {
-    note = std::string("plot skipped: ") + kPython + " not found (Debian: apt-get install python3-matplotlib)";
+  if (access(python.c_str(), X_OK) != 0) {
+    note = "plot skipped: " + python + " not found (Debian: apt-get install python3-matplotlib)";
     return false;
   }
   if (!std::filesystem::exists(path, ec)) {
     note = "plot skipped: " + path + " not found";
     return false;
   }
-  std::vector<std::string> args = {kPython, path, csv, png};
+  std::vector<std::string> args = {python, path, csv, png};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -41,10 +44,10 @@ bool draw_plot(const std::string& script, const std::string& csv, const std::str
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, kPython, &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, python.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    note = std::string("plot skipped: cannot start ") + kPython + " (" + std::strerror(rc) + ")";
+    note = "plot skipped: cannot start " + python + " (" + std::strerror(rc) + ")";
     return false;
   }
   int status = 0;
@@ -52,7 +55,7 @@ bool draw_plot(const std::string& script, const std::string& csv, const std::str
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
   if (WIFEXITED(status) && WEXITSTATUS(status) == kNoMatplotlib) {
-    note = "plot skipped: matplotlib is not available to /usr/bin/python3 (Debian: apt-get install python3-matplotlib)";
+    note = "plot skipped: matplotlib is not available to " + python + " (Debian: apt-get install python3-matplotlib)";
   } else {
     note = "plot skipped: " + script + " failed";
   }

@@ -1,7 +1,7 @@
 // plots.hpp — PNG plots drawn by the matplotlib scripts in host/plots/, run as /usr/bin/python3.
 //
 // Debian's python3-matplotlib is visible to /usr/bin/python3 only, so that interpreter is used
-// explicitly. Plots are optional: when the interpreter, matplotlib or the script is missing, or the
+// explicitly (the environment variable ATTSIM_PYTHON names another one). Plots are optional: when the interpreter, matplotlib or the script is missing, or the
 // script fails, the plot is skipped and a one-line note says why; the verb still succeeds.
 #pragma once
 
