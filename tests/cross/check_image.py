@@ -6,8 +6,9 @@ Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
                  [--budget key=value ...] [--forbid-double] --json OUT
   * forbidden symbols: the program must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
     unwinding, abort; with --forbid-double not a single double-precision helper (__aeabi_d*, *df*).
-  * firmware size: .text (code + read-only data), .data, .bss of the input sections that came from
-    libattsim.a, summed from the linker map (only what the linker kept, after --gc-sections).
+  * firmware size: .text (code + read-only data, including .data.rel.ro), .data, .bss of the input
+    sections that came from libattsim.a, summed from the linker map (only what the linker kept, after
+    --gc-sections).
   * state: sizeof(attsim::Simulator<S>) and its parts, from the symbol sizes of the size probe object.
   * stack: worst-case stack of attsim_step_<s> from GCC's -fcallgraph-info=su call graph (.ci files):
     own frame + deepest callee, recursively; library functions outside the firmware (sqrtf, sinf, ...)
@@ -96,6 +97,8 @@ def add_section(sizes, name, size, origin):
         return
     if name.startswith((".bss", ".tbss")) or name == "COMMON":
         kind = "bss"
+    elif name.startswith(".data.rel.ro"):
+        kind = "text"  # tables of pointers in position-independent code: read-only after relocation
     elif name.startswith((".data", ".tdata")):
         kind = "data"
     else:

@@ -63,9 +63,13 @@ int golden_scenario_d(int i, attsim_params_d* p);
 
 /* Runs scenario i with the torques in `disable` (GOLDEN_* bits) switched off, writing the state at each
  * checkpoint to out and folding every C API read-out (state, angles, time, energy, torques) into
- * *digest. Returns ATTSIM_OK or the first error of the C API. */
-attsim_status golden_run_f(int i, unsigned disable, golden_state_f out[GOLDEN_CHECKPOINTS], uint32_t* digest);
-attsim_status golden_run_d(int i, unsigned disable, golden_state_d out[GOLDEN_CHECKPOINTS], uint32_t* digest);
+ * *digest. `nudge` > 0 moves initial quaternion component (nudge − 1) % 4 by (nudge + 3) / 4 ulps away from zero
+ * (the host's estimate of how far another rounding takes the result); targets run nudge = 0.
+ * Returns ATTSIM_OK or the first error of the C API. */
+attsim_status golden_run_f(int i, unsigned disable, unsigned nudge, golden_state_f out[GOLDEN_CHECKPOINTS],
+                           uint32_t* digest);
+attsim_status golden_run_d(int i, unsigned disable, unsigned nudge, golden_state_d out[GOLDEN_CHECKPOINTS],
+                           uint32_t* digest);
 
 /* FNV-1a (32 bit) of n bytes, continued from h; start with GOLDEN_DIGEST_INIT. */
 #define GOLDEN_DIGEST_INIT 2166136261u

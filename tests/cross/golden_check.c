@@ -174,7 +174,7 @@ int main(void) {
     const uint32_t used = scenario_step_stack(i);
     if (used > stack) stack = used;
 #endif
-    const attsim_status s = GOLDEN_S(golden_run)(i, 0u, got, &digest);
+    const attsim_status s = GOLDEN_S(golden_run)(i, 0u, 0u, got, &digest);
     if (s != ATTSIM_OK) {
       put(&b, "C API error ");
       put(&b, attsim_status_name(s));

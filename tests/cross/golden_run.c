@@ -2,7 +2,19 @@
  * (golden_scalar.h). The same code runs on the host (to make the expected states) and on the targets. */
 #include "golden_scalar.h"
 
-attsim_status GOLDEN_S(golden_run)(int i, unsigned disable, golden_state out[GOLDEN_CHECKPOINTS], uint32_t* digest) {
+/* x moved one unit in the last place away from zero. */
+static golden_real next_away(golden_real x) {
+  union {
+    golden_real value;
+    GOLDEN_S(golden_bits) bits;
+  } u;
+  u.value = x;
+  u.bits += 1u;
+  return u.value;
+}
+
+attsim_status GOLDEN_S(golden_run)(int i, unsigned disable, unsigned nudge, golden_state out[GOLDEN_CHECKPOINTS],
+                                   uint32_t* digest) {
   static golden_sim sim; /* static storage, as flight software would hold it */
   golden_params p;
   if (GOLDEN_S(golden_scenario)(i, &p) != 0) return ATTSIM_NULL_ARGUMENT;
@@ -10,6 +22,10 @@ attsim_status GOLDEN_S(golden_run)(int i, unsigned disable, golden_state out[GOL
   if (disable & GOLDEN_MAGNET) p.magnet_enabled = 0;
   if (disable & GOLDEN_SHELL) p.shell_enabled = 0;
   if (disable & GOLDEN_AERO) p.aero_enabled = 0;
+  if (nudge > 0u) {
+    golden_real* const q = &p.q_OB[(nudge - 1u) % 4u];
+    for (unsigned k = 0; k < (nudge + 3u) / 4u; ++k) *q = next_away(*q);
+  }
 
   attsim_status s = GOLDEN_S(attsim_init)(&sim, &p);
   if (s != ATTSIM_OK) return s;

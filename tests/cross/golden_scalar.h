@@ -20,6 +20,8 @@ typedef float golden_real;
 typedef double golden_real;
 #endif
 
+typedef uint32_t golden_bits_f; /* an unsigned integer of the scalar's width */
+typedef uint64_t golden_bits_d;
 typedef GOLDEN_S(attsim_params) golden_params;
 typedef GOLDEN_S(attsim_sim) golden_sim;
 typedef GOLDEN_S(attsim_torques) golden_torques;

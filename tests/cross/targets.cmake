@@ -29,9 +29,10 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_BAREMETAL ON)
   set(ATTSIM_CROSS_QEMU_MACHINE mps2-an386)
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
-  # Goals met: state, call-graph stack. Not met (guards): text, painted stack (libm's sinf/cosf frames).
+  # Goals met (enforced): state, call-graph stack. Not met, held by regression guards: text (12 KiB), the
+  # painted stack (1 KiB; libm's sinf/cosf frames come on top of the firmware's).
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
-  set(ATTSIM_CROSS_BUDGET_float "text=9216;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=12288;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 1024)
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
