@@ -1,8 +1,10 @@
 // attsim/integrators/rk4.hpp — the classical fourth-order Runge–Kutta stepper.
 //
-// The stepper owns its stage buffers (three state-sized vectors, reused every step); the system is any
-// callable sys(x, dxdt, t). One call advances x(t) to x(t + dt) into a separate output, so the caller
-// can reject the result and keep x. Every stage evaluates the system afresh at its own state and time.
+// The stepper owns its stage buffers (the stage derivative and the weighted sum of derivatives, reused
+// every step); the stage states are formed in the output vector, which the last line overwrites with
+// the result. The system is any callable sys(x, dxdt, t). One call advances x(t) to x(t + dt) into a
+// separate output, so the caller can reject the result and keep x. Every stage evaluates the system
+// afresh at its own state and time.
 #pragma once
 
 namespace attsim {
@@ -17,22 +19,20 @@ template <typename Vector> class Rk4 {
     const T half = dt / T(2);
     sys(x, k_, t);
     sum_ = k_;
-    stage_ = x + half * k_;
-    sys(stage_, k_, t + half);
+    x_next = x + half * k_;  // stage 2 state
+    sys(x_next, k_, t + half);
     sum_ += T(2) * k_;
-    stage_ = x + half * k_;
-    sys(stage_, k_, t + half);
+    x_next = x + half * k_;  // stage 3 state
+    sys(x_next, k_, t + half);
     sum_ += T(2) * k_;
-    stage_ = x + dt * k_;
-    sys(stage_, k_, t + dt);
-    sum_ += k_;
-    x_next = x + (dt / T(6)) * sum_;
+    x_next = x + dt * k_;  // stage 4 state
+    sys(x_next, k_, t + dt);
+    x_next = x + (dt / T(6)) * (sum_ + k_);
   }
 
  private:
-  Vector k_ = Vector::Zero();      //!< derivative at the current stage
-  Vector stage_ = Vector::Zero();  //!< state at the current stage
-  Vector sum_ = Vector::Zero();    //!< k1 + 2 k2 + 2 k3 + k4 accumulated
+  Vector k_ = Vector::Zero();    //!< derivative at the current stage
+  Vector sum_ = Vector::Zero();  //!< k1 + 2 k2 + 2 k3 accumulated
 };
 
 }  // namespace attsim
