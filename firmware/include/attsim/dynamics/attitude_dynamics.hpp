@@ -5,8 +5,13 @@
 //   q̇_OB = ½ q_OB ⊗ (0, ω_rel)              (kinematics; reproduces dv_B/dt = v_B × ω_rel for v fixed in O)
 //   J ω̇ = M − ω × J ω                       (Euler's equations, J = diag(A, B, C))
 // The field and every torque are evaluated from the stage state and the stage time t.
+// Cost (docs/performance.md): one direction-cosine matrix per evaluation, shared by the kinematics,
+// the field and every torque through the TorqueContext; the field is rotated into body axes only when
+// a magnetic torque is on, and with a field constant in O (equatorial orbit) that is three products;
+// Euler's equations multiply by the inverse moments precomputed in set_orbit.
 #pragma once
 
+#include "attsim/core/inline.hpp"
 #include "attsim/core/types.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 #include "attsim/field/dipole_field.hpp"
@@ -16,7 +21,8 @@
 namespace attsim {
 
 template <typename T, typename TorqueSetT> struct AttitudeDynamics {
-  Vec3<T> inertia = Vec3<T>::Ones();  //!< [kg m^2] principal moments (A, B, C)
+  Vec3<T> inertia = Vec3<T>::Ones();  //!< [kg m^2] principal moments (A, B, C); set through set_orbit
+  Vec3<T> inertia_inv = Vec3<T>::Ones();  //!< [1/(kg m^2)] (1/A, 1/B, 1/C), kept in step with inertia
   T omega0 = T(0);                    //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
   T arg_latitude0 = T(0);             //!< [rad] argument of latitude u at t = 0
   DipoleField<T> field;               //!< geomagnetic dipole on this orbit
@@ -25,13 +31,14 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
   /// Sets inertia, orbit and field from their parameters (torques are set separately).
   void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const DipoleFieldParams<T>& field_params) noexcept {
     inertia = J;
+    inertia_inv = J.cwiseInverse();
     omega0 = orbit.rate();
     arg_latitude0 = orbit.arg_latitude0;
     field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
   }
 
-  /// Attitude, orbital axes and field in body axes for state x at time t [s].
-  TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept {
+  /// Attitude, orbital axes and field in body axes for state x at time t [s] (inlined: see core/inline.hpp).
+  ATTSIM_ALWAYS_INLINE TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept {
     TorqueContext<T> c;
     c.C_OB = dcm_from_quaternion<T>(x.template head<4>());
     c.X_B = c.C_OB.row(0).transpose();
@@ -39,7 +46,12 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     c.Z_B = c.C_OB.row(2).transpose();
     if (torques.any_magnetic_enabled()) {
       const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
-      c.B_B = c.C_OB.transpose() * B_O;
+      // B_B = C_OBᵀ B_O, the rows of C_OB weighted by B_O; along Ŷ only when the field is constant in O.
+      if (field.constant_in_orbit_frame()) {
+        c.B_B = B_O(1) * c.Y_B;
+      } else {
+        c.B_B = B_O(0) * c.X_B + B_O(1) * c.Y_B + B_O(2) * c.Z_B;
+      }
     } else {
       c.B_B.setZero();
     }
@@ -57,14 +69,22 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
   /// dxdt = f(x, t).
   void operator()(const StateVector<T>& x, StateVector<T>& dxdt, T t) const noexcept {
     const TorqueContext<T> c = context(x, t);
-    const Vec3<T> w = x.template tail<3>();
-    const Vec3<T> w_rel = relative_rate(x, c);
-    const Vec4<T> q = x.template head<4>();
-    const Vec4<T> w_rel_q(T(0), w_rel(0), w_rel(1), w_rel(2));
-    dxdt.template head<4>() = T(0.5) * quaternion_multiply<T>(q, w_rel_q);
-    const Vec3<T> h = inertia.cwiseProduct(w);
+    const T w0 = x(4), w1 = x(5), w2 = x(6);
+    // q̇ = q ⊗ (0, ω_rel/2), written out: the zero scalar part costs nothing.
+    const T h0 = T(0.5) * (w0 - omega0 * c.Y_B(0));
+    const T h1 = T(0.5) * (w1 - omega0 * c.Y_B(1));
+    const T h2 = T(0.5) * (w2 - omega0 * c.Y_B(2));
+    const T qw = x(0), qx = x(1), qy = x(2), qz = x(3);
+    dxdt(0) = -(qx * h0 + qy * h1 + qz * h2);
+    dxdt(1) = qw * h0 + qy * h2 - qz * h1;
+    dxdt(2) = qw * h1 - qx * h2 + qz * h0;
+    dxdt(3) = qw * h2 + qx * h1 - qy * h0;
+    // ω̇ = J⁻¹ (M − ω × J ω).
     const Vec3<T> M = torques.total(c);
-    dxdt.template tail<3>() = (M - w.cross(h)).cwiseQuotient(inertia);
+    const T Jw0 = inertia(0) * w0, Jw1 = inertia(1) * w1, Jw2 = inertia(2) * w2;
+    dxdt(4) = (M(0) - (w1 * Jw2 - w2 * Jw1)) * inertia_inv(0);
+    dxdt(5) = (M(1) - (w2 * Jw0 - w0 * Jw2)) * inertia_inv(1);
+    dxdt(6) = (M(2) - (w0 * Jw1 - w1 * Jw0)) * inertia_inv(2);
   }
 };
 
