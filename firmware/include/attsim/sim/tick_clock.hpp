@@ -13,7 +13,12 @@ template <typename T> struct TickClock {
   T dt = T(0);              //!< [s] step
   std::uint64_t ticks = 0;  //!< [-] steps taken since t0
 
-  T time() const noexcept { return t0 + static_cast<T>(ticks) * dt; }  //!< [s] current time
+  /// [s] current time. Below 2^32 ticks the count is converted through 32 bits: the same value, but one
+  /// FPU instruction on a 32-bit core instead of a library call for the 64-bit conversion.
+  T time() const noexcept {
+    const T k = ticks <= 0xFFFFFFFFu ? static_cast<T>(static_cast<std::uint32_t>(ticks)) : static_cast<T>(ticks);
+    return t0 + k * dt;
+  }
 };
 
 }  // namespace attsim
