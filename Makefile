@@ -3,8 +3,8 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
 .PHONY: demo test deps host clean
 
-demo: host                        ## the main job: propagate the default satellite
-	./build/host/host/attsim_demo
+demo: host                        ## the main job: the firmware against the reference, default satellite
+	./build/host/bin/attsim compare
 
 test: host                        ## everything CI checks
 	ctest --preset host -j $(JOBS)

@@ -5,7 +5,4 @@ foreach(part reference scenario equilibria cli bench)
     add_subdirectory(${part})
   endif()
 endforeach()
-
-add_executable(attsim_demo src/demo_main.cpp)
-target_link_libraries(attsim_demo PRIVATE attsim::firmware)
-target_compile_options(attsim_demo PRIVATE ${ATTSIM_WARNINGS})
+# host/src holds what several parts share (default_satellite.hpp); `make demo` runs `attsim compare`.
