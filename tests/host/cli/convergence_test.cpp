@@ -20,6 +20,9 @@ TEST(Convergence, ObservedOrderOfTheFirmwareRk4IsFour) {
   DOUBLES_EQUAL(0.125, c.dt.back(), 0.0);
   int counted = 0;
   for (std::size_t k = 0; k < c.order.size(); ++k) {
+    UT_PRINT(StringFromFormat("measured: dt %g -> %g s: order %.3f%s", c.dt[k], c.dt[k + 1], c.order[k],
+                              c.above_floor[k] ? "" : " (at the floor, not counted)")
+                 .asCharString());
     if (!c.above_floor[k]) continue;
     ++counted;
     CHECK_TEXT(c.order[k] >= 3.8 && c.order[k] <= 4.2, std::to_string(c.order[k]).c_str());

@@ -64,6 +64,9 @@ FirmwareErrors agreement(const std::string& name) {
   const FirmwareErrors e = attsim::cli::firmware_errors<double>(s, ref);
   CHECK(e.status == attsim::Status::ok);
   CHECK_EQUAL(143u, e.angle_error_rad.size());  // 5680 s / 40 s + 1
+  UT_PRINT(StringFromFormat("measured: %s: max angle error %.3e rad, reference self-check %.3e rad", name.c_str(),
+                            e.max_angle_error_rad, check.self_check_angle_rad)
+               .asCharString());
   DOUBLES_EQUAL(0.0, e.max_angle_error_rad, 1e-9);
   DOUBLES_EQUAL(0.0, e.max_rate_error_rad_s, 1e-11);
   return e;

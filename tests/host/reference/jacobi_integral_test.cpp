@@ -36,6 +36,7 @@ TEST(ReferenceJacobiIntegral, IsConservedTo1e14WithEveryTorqueOnAnEquatorialOrbi
   const Real E0 = run.samples.front().energy;
   Real worst = 0;
   for (const auto& s : run.samples) worst = std::fmax(worst, std::fabs((s.energy - E0) / E0));
+  UT_PRINT(StringFromFormat("measured: max relative drift of E %.3e", double(worst)).asCharString());
   DOUBLES_EQUAL(0.0, double(worst), 1e-14);
   // Guard: the kinetic and potential parts exchange far more than that, so E's constancy is not trivial.
   const auto kinetic = [&](const attsim::host::reference::ReferenceSample& s) {

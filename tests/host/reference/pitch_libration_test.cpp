@@ -80,6 +80,9 @@ TEST(ReferencePitchLibration, PeriodMatchesTheCompleteEllipticIntegralTo1e10) {
     const Real t2 = zero_crossing(p, 3 * T / 4);
     const Real t3 = zero_crossing(p, 5 * T / 4);
     const Real half_period = (t3 - t1) / 2;  // mean of two half periods
+    UT_PRINT(StringFromFormat("measured: amplitude %4.1f deg, T = %.6f s, relative period error %.3e",
+                              amplitude_deg, double(T), double((2 * half_period - T) / T))
+                 .asCharString());
     DOUBLES_EQUAL_TEXT(0.0, double((2 * half_period - T) / T), 1e-10, "period");
     DOUBLES_EQUAL_TEXT(0.0, double((t2 - t1 - T / 2) / T), 1e-10, "half period");
     // And the motion really is a libration of that amplitude: at T/2 the pitch is −α_m.

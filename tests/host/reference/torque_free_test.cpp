@@ -76,6 +76,7 @@ TEST(ReferenceTorqueFree, RatesFollowTheJacobiEllipticSolutionTo1e14) {
     const Real err = (s.omega_BN_B - b.rate(s.t)).norm() / b.rate(s.t).norm();
     worst = std::fmax(worst, err);
   }
+  UT_PRINT(StringFromFormat("measured: max relative rate error %.3e", double(worst)).asCharString());
   DOUBLES_EQUAL(0.0, double(worst), 1e-14);
   // The test is not vacuous: the rates do change by order one over the run.
   CHECK(double((run.samples[3].omega_BN_B - run.samples[0].omega_BN_B).norm()) > 1e-2);
@@ -100,6 +101,7 @@ TEST(ReferenceTorqueFree, AngularMomentumStaysFixedInInertialSpaceTo1e14) {
                                       -std::sin(a) * H0(0) + std::cos(a) * H0(2));
     worst = std::fmax(worst, (H_O(s) - expected).norm() / H0.norm());
   }
+  UT_PRINT(StringFromFormat("measured: max relative angular momentum error %.3e", double(worst)).asCharString());
   DOUBLES_EQUAL(0.0, double(worst), 1e-14);
   // Over an orbit the orbital frame turns a full circle: H_O does move.
   CHECK(double((H_O(run.samples[30]) - H0).norm() / H0.norm()) > 0.5);
