@@ -31,16 +31,21 @@ template <typename T> inline Vec4<T> quaternion_conjugate(const Vec4<T>& q) noex
 template <typename T> inline Mat3<T> dcm_from_quaternion(const Vec4<T>& q) noexcept {
   const T w = q(0), x = q(1), y = q(2), z = q(3);
   const T s = T(2) / (w * w + x * x + y * y + z * z);
+  // The nine distinct products, each scaled by s once: 16 multiplications, 15 additions, 1 division.
+  const T sx = s * x, sy = s * y, sz = s * z;
+  const T xx = sx * x, yy = sy * y, zz = sz * z;
+  const T xy = sx * y, xz = sx * z, yz = sy * z;
+  const T wx = sx * w, wy = sy * w, wz = sz * w;
   Mat3<T> c;
-  c(0, 0) = T(1) - s * (y * y + z * z);
-  c(0, 1) = s * (x * y - w * z);
-  c(0, 2) = s * (x * z + w * y);
-  c(1, 0) = s * (x * y + w * z);
-  c(1, 1) = T(1) - s * (x * x + z * z);
-  c(1, 2) = s * (y * z - w * x);
-  c(2, 0) = s * (x * z - w * y);
-  c(2, 1) = s * (y * z + w * x);
-  c(2, 2) = T(1) - s * (x * x + y * y);
+  c(0, 0) = T(1) - (yy + zz);
+  c(0, 1) = xy - wz;
+  c(0, 2) = xz + wy;
+  c(1, 0) = xy + wz;
+  c(1, 1) = T(1) - (xx + zz);
+  c(1, 2) = yz - wx;
+  c(2, 0) = xz - wy;
+  c(2, 1) = yz + wx;
+  c(2, 2) = T(1) - (xx + yy);
   return c;
 }
 
