@@ -45,11 +45,12 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     c.Y_B = c.C_OB.row(1).transpose();
     c.Z_B = c.C_OB.row(2).transpose();
     if (torques.any_magnetic_enabled()) {
-      const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
-      // B_B = C_OBᵀ B_O, the rows of C_OB weighted by B_O; along Ŷ only when the field is constant in O.
+      // B_B = C_OBᵀ B_O, the rows of C_OB weighted by B_O; along Ŷ only when the field is constant in O
+      // (then u(t) is not needed either).
       if (field.constant_in_orbit_frame()) {
-        c.B_B = B_O(1) * c.Y_B;
+        c.B_B = field.orbital(T(0))(1) * c.Y_B;
       } else {
+        const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
         c.B_B = B_O(0) * c.X_B + B_O(1) * c.Y_B + B_O(2) * c.Z_B;
       }
     } else {
