@@ -49,13 +49,22 @@ target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sectio
                        -fcallgraph-info=su -Wstack-usage=${ATTSIM_CROSS_FRAME_LIMIT})
 set(firmware_objects_dir ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware.dir)
 
+# The golden vectors come from the host build of the same sources: the generator is brought up to date
+# (firmware or scenarios changed) and run whenever one of them changes.
 set(golden_dir ${CMAKE_CURRENT_BINARY_DIR}/golden)
+get_filename_component(host_tools_dir ${ATTSIM_HOST_TOOLS} DIRECTORY)
+file(GLOB_RECURSE golden_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/firmware/include/*.h
+     ${PROJECT_SOURCE_DIR}/firmware/include/*.hpp ${PROJECT_SOURCE_DIR}/firmware/src/*.cpp)
+list(APPEND golden_inputs ${CMAKE_CURRENT_SOURCE_DIR}/golden.h ${CMAKE_CURRENT_SOURCE_DIR}/golden_scalar.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/golden_scenarios.c ${CMAKE_CURRENT_SOURCE_DIR}/golden_run.c
+     ${CMAKE_CURRENT_SOURCE_DIR}/golden_gen.cpp)
 add_custom_command(
   OUTPUT ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h
+  COMMAND ${CMAKE_COMMAND} --build ${host_tools_dir} --target attsim_golden_gen
   COMMAND ${CMAKE_COMMAND} -E make_directory ${golden_dir}
   COMMAND $<TARGET_FILE:attsim_host::attsim_golden_gen> ${golden_dir}
-  DEPENDS $<TARGET_FILE:attsim_host::attsim_golden_gen>
-  COMMENT "Golden vectors from the host build")
+  DEPENDS ${golden_inputs}
+  COMMENT "Golden vectors from the host build (${host_tools_dir})")
 add_custom_target(attsim_golden_vectors DEPENDS ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h)
 
 if(ATTSIM_CROSS_BAREMETAL)
