@@ -8,6 +8,7 @@ demo: host                        ## the main job: the firmware against the refe
 
 test: host                        ## everything CI checks
 	ctest --preset host -j $(JOBS)
+	$(MAKE) cross
 
 deps:
 	./.ci/install-deps
@@ -18,3 +19,20 @@ host: deps
 
 clean:
 	rm -rf build out
+
+# The firmware on every target (docs/integration.md): builds with -Werror, image checks and budgets at
+# link time, golden vectors (and on Linux the CppUTest suites) under qemu, then the budget table.
+CROSS_TARGETS := cortex-m4f cortex-m7 cortex-m0plus aarch64 armhf
+CROSS_BUILD_ONLY := cortex-m0plus
+.PHONY: cross
+cross: deps
+	./.ci/install-deps cross
+	cmake --preset cross-host
+	cmake --build --preset cross-host -j $(JOBS)
+	ctest --preset cross-host
+	@set -e; for t in $(CROSS_TARGETS); do \
+	  cmake --preset cross-$$t; \
+	  cmake --build --preset cross-$$t -j $(JOBS); \
+	  case " $(CROSS_BUILD_ONLY) " in *" $$t "*) ;; *) ctest --preset cross-$$t -j $(JOBS);; esac; \
+	done
+	/usr/bin/python3 tests/cross/check_image.py --table $(foreach t,$(CROSS_TARGETS),build/cross-$(t)/tests/cross/budgets_*.json)
