@@ -12,4 +12,5 @@ target_link_libraries(attsim_host_reference PUBLIC attsim::firmware)
 target_compile_options(attsim_host_reference PRIVATE ${ATTSIM_WARNINGS})
 # Boost.Odeint copies its stage buffers (std::array members) before first writing them, which GCC 12
 # reports as maybe-uninitialized inside Boost's own code; silenced for this one file only.
-set_source_files_properties(reference_propagator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(reference_propagator.cpp PROPERTIES COMPILE_OPTIONS
+                            $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)  # a GCC-only option
