@@ -111,11 +111,11 @@ void run_compare(const CompareOptions& o) {
   reference::ReferenceOptions ro;
   ro.tolerance = static_cast<reference::Real>(o.reference_tolerance);
   const Comparison c = compare_scenario(s, ro);
-  for (const FirmwareErrors* e : {&c.double_run, &c.float_run}) {
-    if (e->status != Status::ok) {
-      fail("compare", std::string("the firmware run in ") + (e == &c.double_run ? "double" : "float") +
-                          " stopped: " + status_message(e->status) + " (" + status_name(e->status) + ")");
-    }
+  // A double run that stops is a failure; a float run that stops is a result (its figures cover the
+  // reports it reached, and its status says why it stopped).
+  if (c.double_run.status != Status::ok) {
+    fail("compare", std::string("the firmware run in double stopped: ") + status_message(c.double_run.status) + " (" +
+                        status_name(c.double_run.status) + ")");
   }
   std::string csv, png, note;
   write_outputs(c, o, csv, png);
@@ -141,6 +141,11 @@ void run_compare(const CompareOptions& o) {
   }
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim compare: %s\n", note.c_str());
+  if (c.float_run.status != Status::ok) {
+    std::fprintf(stderr, "attsim compare: the float run stopped after %zu of %zu reports: %s (%s)\n",
+                 c.float_run.angle_error_rad.size(), c.t.size(), status_message(c.float_run.status),
+                 status_name(c.float_run.status));
+  }
   if (!pass) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "the double run's max attitude error %.3e rad exceeds the tolerance %.3e rad",

@@ -21,6 +21,8 @@ def main(csv_path, png_path):
     fig, ax = plt.subplots(figsize=(7, 5))
     ax.loglog(dt, err, "o-", label="firmware RK4, max attitude error")
     ax.loglog(dt, [err[0] * (d / dt[0]) ** 4 for d in dt], "k--", linewidth=0.8, label="slope 4")
+    ax.loglog(dt, [float(r["roundoff_floor_rad"]) for r in rows], color="gray", linewidth=0.8,
+              linestyle="--", label="round-off estimate eps * steps")
     floor = [float(r["reference_self_check_rad"]) for r in rows if r.get("reference_self_check_rad")]
     if floor and floor[0] > 0:
         ax.axhline(floor[0], color="gray", linewidth=0.8, linestyle=":", label="reference self-check")
