@@ -27,7 +27,7 @@ namespace {
 
 constexpr int kTotalSteps = GOLDEN_CHECKPOINTS * GOLDEN_STEPS_PER_CHECKPOINT;
 constexpr double kMinSensitivity = 100.0;  // torque-off change / float tolerance, at least
-constexpr unsigned kNudges = 8;            // nudged runs per scalar and scenario
+constexpr unsigned kNudges = 16;           // nudged runs per scalar and scenario
 const char* const kNames[] = GOLDEN_SCENARIO_NAMES;
 const unsigned kTorques[] = GOLDEN_SCENARIO_TORQUES;
 

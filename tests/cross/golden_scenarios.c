@@ -70,7 +70,7 @@ int GOLDEN_S(golden_scenario)(int i, golden_params* p) {
       p->gravity_gradient_enabled = 1;
       return 0;
     case 1: /* magnet_inclined: permanent dipole, i = 51.6 deg (0.9005898940290741 rad), u0 = 0.5 rad */
-      magnet(p, R(0.3));
+      magnet(p, R(0.1));
       inclined(p, R(0.9005898940290741), R(0.5));
       return 0;
     case 2: /* shell_polar: induced magnetization, i = 97.4 deg (1.6999260117918216 rad), 600 km */
