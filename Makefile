@@ -36,3 +36,20 @@ cross: deps
 	  case " $(CROSS_BUILD_ONLY) " in *" $$t "*) ;; *) ctest --preset cross-$$t -j $(JOBS);; esac; \
 	done
 	/usr/bin/python3 tests/cross/check_image.py --table $(foreach t,$(CROSS_TARGETS),build/cross-$(t)/tests/cross/budgets_*.json)
+
+# Performance (docs/performance.md; not part of make test): host benchmarks (attsim, Boost.Odeint, plain),
+# the flop count, instructions per step on Cortex-M4F/M7 under qemu, the work-precision table; writes
+# out/bench.json and prints the tables.
+.PHONY: bench
+bench: deps
+	./.ci/install-deps bench
+	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
+	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
+	  attsim_bench_work_precision attsim_insn_count
+	cmake -S host/bench/target -B build/bench-m4f --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
+	  -DATTSIM_BENCH_SCALAR=float
+	cmake --build build/bench-m4f -j $(JOBS)
+	cmake -S host/bench/target -B build/bench-m7 --toolchain $(CURDIR)/toolchains/cortex-m7.cmake \
+	  -DATTSIM_BENCH_SCALAR=double
+	cmake --build build/bench-m7 -j $(JOBS)
+	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json

@@ -27,3 +27,12 @@ target_compile_options(attsim_bench_step PRIVATE ${ATTSIM_WARNINGS})
 add_library(attsim_insn_count MODULE insn_count_plugin.c)
 set_target_properties(attsim_insn_count PROPERTIES C_VISIBILITY_PRESET hidden PREFIX lib)
 target_compile_options(attsim_insn_count PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Werror)
+
+add_executable(attsim_bench_work_precision work_precision.cpp)
+target_include_directories(attsim_bench_work_precision PRIVATE ${PROJECT_SOURCE_DIR}/host/cli)  # attitude_error.hpp
+target_link_libraries(attsim_bench_work_precision PRIVATE attsim_bench_common attsim_host_reference)
+target_compile_options(attsim_bench_work_precision PRIVATE ${ATTSIM_WARNINGS})
+
+add_executable(attsim_bench_flops flop_count.cpp)
+target_link_libraries(attsim_bench_flops PRIVATE attsim_bench_common)
+target_compile_options(attsim_bench_flops PRIVATE ${ATTSIM_WARNINGS})

@@ -1,0 +1,256 @@
+#!/usr/bin/python3
+"""bench_report.py — runs attsim's benchmarks and writes out/bench.json (make bench; docs/performance.md).
+
+Steps, each from the build directories make bench prepares:
+  1. host: attsim_bench_step (Google Benchmark) with repetitions; per benchmark the median CPU time per
+     step [ns] and the spread (min, max, stddev) over the repetitions; ratios to Odeint and plain;
+  2. flops: attsim_bench_flops (the counted operations of one step) and the machine's scalar throughput
+     (the scalar/flops benchmark), hence the flop floor [ns] and how far the step is from it;
+  3. targets: each bare-metal image under qemu-system-arm with the TCG plugin; instructions per step
+     and per right-hand side, per torque set (deterministic: the same on every run);
+  4. work-precision: attsim_bench_work_precision, with the cost of each row from 1 and 3.
+Prints the tables and writes one JSON object. Times are CPU times (the machine may be shared);
+instruction counts do not depend on the load at all.
+"""
+import argparse
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+
+M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
+FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
+
+TARGETS = [  # (key prefix, build dir option, qemu machine, scalar)
+    ("cortex-m4f", "m4f", "mps2-an386", "float"),
+    ("cortex-m7", "m7", "mps2-an500", "double"),
+]
+
+
+def run(cmd, **kw):
+    """Runs cmd, returns its CompletedProcess; exits with its output on failure."""
+    p = subprocess.run(cmd, capture_output=True, text=True, **kw)
+    if p.returncode != 0:
+        sys.stderr.write(p.stdout + p.stderr)
+        sys.exit(f"bench_report: {' '.join(cmd)} failed with status {p.returncode}")
+    return p
+
+
+def machine():
+    """What the host figures were measured on."""
+    model = platform.processor() or "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (0.0, 0.0, 0.0)
+    return {"cpu": model, "cores": os.cpu_count(), "system": platform.platform(),
+            "load_average_1min_at_start": round(load[0], 2)}
+
+
+def host_benchmarks(exe, repetitions, min_time):
+    """Per benchmark name: median, min, max, stddev of the CPU time per iteration [ns]; and the probe."""
+    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
+        out = tmp.name
+    p = run([exe, f"--benchmark_repetitions={repetitions}", f"--benchmark_min_time={min_time}",
+             "--benchmark_display_aggregates_only=true", f"--benchmark_out={out}",
+             "--benchmark_out_format=json"])
+    agreement = [l for l in p.stdout.splitlines() if l.startswith("agreement")]
+    with open(out) as f:
+        data = json.load(f)
+    os.unlink(out)
+    times, rates = {}, {}
+    for b in data["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        name = b["run_name"]
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        times.setdefault(name, []).append(b["cpu_time"] * scale)
+        if "items_per_second" in b:
+            rates.setdefault(name, []).append(b["items_per_second"])
+    stats = {}
+    for name, v in times.items():
+        stats[name] = {"median": statistics.median(v), "min": min(v), "max": max(v),
+                       "stddev": statistics.stdev(v) if len(v) > 1 else 0.0, "repetitions": len(v)}
+    flops_per_ns = statistics.median(rates["scalar/flops"]) / 1e9
+    return stats, flops_per_ns, agreement, data.get("context", {})
+
+
+def target_counts(elf, qemu_machine, plugin):
+    """Instructions per interval of a bench image: {(kind, case): per repetition}."""
+    with tempfile.NamedTemporaryFile(suffix=".log", delete=False) as tmp:
+        log = tmp.name
+    p = run(["qemu-system-arm", "-M", qemu_machine, "-nographic", "-monitor", "none", "-serial", "none",
+             "-semihosting-config", "enable=on,target=native", "-kernel", elf,
+             "-plugin", plugin, "-d", "plugin", "-D", log])
+    marks = {}
+    with open(log) as f:
+        for line in f:
+            w = line.split()
+            if w and w[0] == "attsim-insn-mark":
+                marks[int(w[1])] = int(w[2])
+    os.unlink(log)
+    intervals = []
+    for line in (p.stdout + p.stderr).splitlines():  # semihosting output may go to either
+        w = line.split()
+        if len(w) == 5 and w[0] == "interval":
+            first = int(w[1])
+            intervals.append((w[2], w[3], int(w[4]), marks[first + 1] - marks[first]))
+    empty = next(d for kind, _, _, d in intervals if kind == "empty")
+    return {(kind, case): (d - empty) / reps for kind, case, reps, d in intervals if kind != "empty"}
+
+
+def table(title, header, rows):
+    """Prints an aligned table."""
+    print(f"\n{title}")
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
+    for r in [header] + rows:
+        print("  ".join(str(x).rjust(w) if i else str(x).ljust(w) for i, (x, w) in enumerate(zip(r, widths))))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--host-build", default="build/bench", help="host build directory (ATTSIM_BUILD_BENCH=ON)")
+    ap.add_argument("--m4f-build", default="build/bench-m4f", help="Cortex-M4F image build directory")
+    ap.add_argument("--m7-build", default="build/bench-m7", help="Cortex-M7 image build directory")
+    ap.add_argument("--out", default="out/bench.json", help="JSON file to write")
+    ap.add_argument("--repetitions", type=int, default=15, help="Google Benchmark repetitions")
+    ap.add_argument("--min-time", type=float, default=0.1, help="[s] minimum time per repetition")
+    a = ap.parse_args()
+
+    bench_dir = os.path.join(a.host_build, "host", "bench")
+    result = {"machine": machine(), "commands": {}}
+
+    # 1-2. Host timings, flops, floor.
+    step_exe = os.path.join(bench_dir, "attsim_bench_step")
+    stats, flops_per_ns, agreement, context = host_benchmarks(step_exe, a.repetitions, a.min_time)
+    result["commands"]["host"] = (f"{step_exe} --benchmark_repetitions={a.repetitions} "
+                                  f"--benchmark_min_time={a.min_time}")
+    result["machine"]["benchmark_context"] = {k: context.get(k) for k in ("host_name", "num_cpus", "mhz_per_cpu",
+                                                                       "library_build_type") if k in context}
+    for line in agreement:
+        print(line)
+    ns, spread, ratios = {}, {}, {}
+    for name, s in sorted(stats.items()):
+        if name.startswith("scalar/"):
+            continue
+        impl, scalar, mix = name.split("/")
+        key = f"{scalar}_{mix}" if impl == "attsim" else f"{impl}_{scalar}_{mix}"
+        ns[key] = round(s["median"], 2)
+        spread[key] = {k: round(v, 2) if isinstance(v, float) else v for k, v in s.items() if k != "median"}
+    for key in [k for k in ns if k.startswith(("double_", "float_"))]:
+        ratios[f"{key}_vs_odeint"] = round(ns[key] / ns[f"odeint_{key}"], 3)
+        ratios[f"{key}_vs_plain"] = round(ns[key] / ns[f"plain_{key}"], 3)
+    result["host_ns_per_step"] = ns
+    result["host_ns_per_step_spread"] = spread
+    result["host_ratios"] = ratios
+
+    flops_exe = os.path.join(bench_dir, "attsim_bench_flops")
+    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
+        flops_json = tmp.name
+    run([flops_exe, flops_json])
+    with open(flops_json) as f:
+        flops = json.load(f)
+    os.unlink(flops_json)
+    result["commands"]["flops"] = flops_exe
+    result["flops_per_step"] = {k: v["step"]["flops"] for k, v in flops.items()}
+    result["flops_per_rhs"] = {k: v["rhs"]["flops"] for k, v in flops.items()}
+    result["flop_counts"] = flops
+    result["scalar_throughput_flops_per_ns"] = round(flops_per_ns, 3)
+    floor = {}
+    for mix in ("gg", "all", "all_inclined"):
+        floor_ns = flops[mix]["step"]["flops"] / flops_per_ns
+        floor[f"double_{mix}"] = {"floor_ns": round(floor_ns, 2), "measured_ns": ns[f"double_{mix}"],
+                                  "measured_over_floor": round(ns[f"double_{mix}"] / floor_ns, 2)}
+    result["flop_floor"] = floor
+
+    # 3. Targets.
+    plugin = os.path.abspath(os.path.join(bench_dir, "libattsim_insn_count.so"))
+    insns, rhs = {}, {}
+    builds = {"m4f": a.m4f_build, "m7": a.m7_build}
+    for prefix, opt, qemu_machine, scalar in TARGETS:
+        elf = os.path.join(builds[opt], "attsim_bench_image.elf")
+        counts = target_counts(elf, qemu_machine, plugin)
+        result["commands"][prefix] = (f"qemu-system-arm -M {qemu_machine} -nographic -monitor none -serial none "
+                                      f"-semihosting-config enable=on,target=native -kernel {elf} "
+                                      f"-plugin {plugin} -d plugin -D LOG")
+        for (kind, case), v in counts.items():
+            (insns if kind == "step" else rhs)[f"{prefix}_{scalar}_{case}"] = round(v, 1)
+    result["target_instructions_per_step"] = insns
+    result["target_instructions_per_rhs"] = rhs
+
+    # 4. Work-precision.
+    wp_exe = os.path.join(bench_dir, "attsim_bench_work_precision")
+    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
+        wp_json = tmp.name
+    run([wp_exe, wp_json])
+    with open(wp_json) as f:
+        wp = json.load(f)
+    os.unlink(wp_json)
+    result["commands"]["work_precision"] = wp_exe
+    for r in wp["rows"]:
+        r["host_ms"] = round(r["steps"] * ns[f"{r['scalar']}_{r['case']}"] / 1e6, 3)
+        target = "cortex-m4f_float" if r["scalar"] == "float" else "cortex-m7_double"
+        r["target"] = target.split("_")[0]
+        r["target_instructions"] = round(r["steps"] * insns[f"{target}_{r['case']}"])
+    result["work_precision"] = wp
+
+    # Goals of issue 6.
+    m4f_all = insns["cortex-m4f_float_all"]
+    result["goals"] = {
+        "m4f_float_all_instructions_le_2000": {"value": m4f_all, "met": m4f_all <= M4F_INSTRUCTION_GOAL},
+        "host_double_all_not_slower_than_odeint": {"ratio": ratios["double_all_vs_odeint"],
+                                                   "met": ns["double_all"] <= ns["odeint_double_all"]},
+        "host_double_all_within_2x_flop_floor": {"ratio": floor["double_all"]["measured_over_floor"],
+                                                 "met": floor["double_all"]["measured_over_floor"] <= FLOOR_FACTOR_GOAL},
+    }
+
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out + ".tmp", "w") as f:
+        json.dump(result, f, indent=1)
+        f.write("\n")
+    os.replace(a.out + ".tmp", a.out)
+
+    # Tables.
+    rows = []
+    for scalar in ("double", "float"):
+        for mix in ("gg", "all", "all_inclined"):
+            k = f"{scalar}_{mix}"
+            rows.append([f"{scalar} {mix}", f"{ns[k]:.1f}", f"{spread[k]['min']:.1f}-{spread[k]['max']:.1f}",
+                         f"{ns['odeint_' + k]:.1f}", f"{ns['plain_' + k]:.1f}",
+                         f"{ratios[k + '_vs_odeint']:.2f}", f"{ratios[k + '_vs_plain']:.2f}"])
+    table(f"host: ns per RK4 step, median CPU time of {a.repetitions} repetitions ({result['machine']['cpu']}, "
+          f"load {result['machine']['load_average_1min_at_start']})",
+          ["case", "attsim", "min-max", "odeint", "plain", "/odeint", "/plain"], rows)
+    table(f"flop floor: counted flops / scalar throughput {flops_per_ns:.2f} flop/ns",
+          ["case", "flops/step", "floor ns", "attsim ns", "attsim/floor"],
+          [[f"double {m}", f"{flops[m]['step']['flops']:.0f}", f"{floor['double_' + m]['floor_ns']:.1f}",
+            f"{floor['double_' + m]['measured_ns']:.1f}", f"{floor['double_' + m]['measured_over_floor']:.2f}"]
+           for m in ("gg", "all", "all_inclined")])
+    cases = ["none", "gg", "magnet", "shell", "aero", "all", "all_inclined"]
+    table("targets: instructions per RK4 step (per right-hand side), qemu TCG plugin",
+          ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
+          [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
+           for c in cases])
+    table(f"work-precision: default satellite, all torques, {wp['duration_s']:.0f} s, reference self-check "
+          f"{wp['reference_self_check_rad']['all']:.1e} rad",
+          ["scalar", "dt [s]", "steps", "max error [rad]", "host ms", "target", "target instructions"],
+          [[r["scalar"], f"{r['dt_s']:g}", r["steps"], f"{r['max_angle_error_rad']:.2e}", f"{r['host_ms']:.1f}",
+            r["target"], f"{r['target_instructions']:.3g}"] for r in wp["rows"]])
+    print("\ngoals (issue 6):")
+    for name, g in result["goals"].items():
+        figure = g.get("value", g.get("ratio"))
+        print(f"  {name}: {figure} -> {'met' if g['met'] else 'NOT met'}")
+    print(f"\nwrote {a.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
