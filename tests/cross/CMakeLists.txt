@@ -117,6 +117,11 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
   if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
     list(APPEND budget_args --forbid-double)
   endif()
+  if(ATTSIM_CROSS_BAREMETAL)
+    list(APPEND budget_args --whole-image)
+  else()
+    list(APPEND budget_args --archive $<TARGET_FILE:attsim_firmware>)
+  endif()
   set(figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_${scalar}.json)
   add_custom_command(
     OUTPUT ${figures}

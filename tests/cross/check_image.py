@@ -3,8 +3,10 @@
 
 Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
   check_image.py --target T --scalar S --elf PROG --map PROG.map --nm NM --ci-dir DIR --probe OBJ
-                 [--budget key=value ...] [--forbid-double] --json OUT
-  * forbidden symbols: the program must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
+                 (--whole-image | --archive libattsim.a) [--budget key=value ...] [--goal key=value ...]
+                 [--forbid-double] --json OUT
+  * forbidden symbols: the program (--whole-image: a static image, every symbol it holds; otherwise the
+    firmware archive's own references) must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
     unwinding, abort; with --forbid-double not a single double-precision helper (__aeabi_d*, *df*).
   * firmware size: .text (code + read-only data, including .data.rel.ro), .data, .bss of the input
     sections that came from libattsim.a, summed from the linker map (only what the linker kept, after
@@ -47,12 +49,17 @@ def run(cmd):
     return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
 
 
-def defined_symbols(nm, elf):
+def symbols(nm, elf):
+    """Every symbol the program defines or needs (a dynamically linked program's libc calls are undefined
+    references), without version suffixes. Weak undefined references are left out: they are the C
+    runtime's optional hooks (crtbegin's __cxa_finalize in a Linux executable), used only if defined."""
     names = set()
-    for line in run([nm, "--defined-only", elf]).splitlines():
+    for line in run([nm, elf]).splitlines():
         parts = line.split()
-        if len(parts) >= 3:
-            names.add(parts[2])
+        if len(parts) == 2 and parts[0] in ("w", "v"):
+            continue
+        if len(parts) >= 2:
+            names.add(parts[-1].split("@")[0])
     return names
 
 
@@ -184,9 +191,17 @@ def demangled_path(path, nodes):
     out = []
     for title in path:
         base = title.split(" (")[0]
-        label = nodes.get(base, (0, base))[1].split("\\n")[0]
+        lines = nodes.get(base, (0, base))[1].split("\\n")
+        label = lines[0]
+        if not label or label[0] in ")>":  # GCC labels some lambdas by their template arguments only
+            label = "lambda at " + (os.path.basename(lines[1]) if len(lines) > 1 else base)
         label = re.sub(r"\[with .*", "", label)
-        label = re.sub(r"<[^<>]*(<[^<>]*(<[^<>]*>[^<>]*)*>[^<>]*)*>", "<…>", label)
+        while True:  # collapse template arguments, innermost first
+            shorter = re.sub(r"<[^<>]*>", "‹›", label)
+            if shorter == label:
+                break
+            label = shorter
+        label = label.replace("‹›", "<…>")
         own = nodes.get(base, (None,))[0]
         out.append(f"{label.strip()} [{own if isinstance(own, int) else '-'}]")
     return out
@@ -194,12 +209,14 @@ def demangled_path(path, nodes):
 
 def check(args):
     problems = []
-    symbols = defined_symbols(args.nm, args.elf)
+    # A static (bare-metal) image is checked whole; a dynamically linked program's C runtime is the
+    # system's (glibc's _start references abort), so there the firmware's own needs are checked.
+    names = symbols(args.nm, args.elf if args.whole_image else args.archive)
     for pattern, reason in FORBIDDEN:
-        hits = sorted(s for s in symbols if re.match(pattern, s))
+        hits = sorted(s for s in names if re.match(pattern, s))
         if hits:
             problems.append(f"forbidden symbols ({reason}): {' '.join(hits)}")
-    double_helpers = sorted(s for s in symbols if re.match(DOUBLE_HELPERS, s))
+    double_helpers = sorted(s for s in names if re.match(DOUBLE_HELPERS, s))
     if args.forbid_double and double_helpers:
         problems.append("double-precision helpers in a float build: " + " ".join(double_helpers))
 
@@ -336,11 +353,15 @@ def main():
     ap.add_argument("--budget", action="append", help="key=bytes, enforced")
     ap.add_argument("--goal", action="append", help="key=bytes, reported when missed")
     ap.add_argument("--forbid-double", action="store_true")
+    ap.add_argument("--archive", help="libattsim.a: its references are checked when not --whole-image")
+    ap.add_argument("--whole-image", action="store_true", help="check every symbol of the (static) image")
     ap.add_argument("--json")
     args = ap.parse_args()
     if args.table:
         return table(args.table, args.markdown)
     missing = [k for k in ("target", "scalar", "elf", "map", "nm", "ci_dir", "probe", "json") if not getattr(args, k)]
+    if not args.whole_image and not args.archive:
+        missing.append("archive")
     if missing:
         ap.error("check mode needs --" + ", --".join(m.replace("_", "-") for m in missing))
     return check(args)
