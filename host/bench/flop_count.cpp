@@ -46,8 +46,9 @@ CaseCount count(TorqueMix mix) {
   out.step[5] = double(s.trig) / n;
   out.step_flops = double(s.flops()) / n;
   attsim::StateVector<Counted> dxdt;
+  const Counted t = sim.time();  // outside the tally: the evaluation alone is counted
   counted_ops = OpTally{};
-  sim.dynamics()(sim.state(), dxdt, sim.time());
+  sim.dynamics()(sim.state(), dxdt, t);
   out.rhs = counted_ops;
   return out;
 }
