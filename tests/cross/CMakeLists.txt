@@ -60,7 +60,8 @@ list(APPEND golden_inputs ${CMAKE_CURRENT_SOURCE_DIR}/golden.h ${CMAKE_CURRENT_S
      ${CMAKE_CURRENT_SOURCE_DIR}/golden_gen.cpp)
 add_custom_command(
   OUTPUT ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h
-  COMMAND ${CMAKE_COMMAND} --build ${host_tools_dir} --target attsim_golden_gen
+  COMMAND ${CMAKE_COMMAND} -E env --unset=MAKEFLAGS --unset=MFLAGS ${CMAKE_COMMAND} --build ${host_tools_dir}
+          --target attsim_golden_gen
   COMMAND ${CMAKE_COMMAND} -E make_directory ${golden_dir}
   COMMAND $<TARGET_FILE:attsim_host::attsim_golden_gen> ${golden_dir}
   DEPENDS ${golden_inputs}

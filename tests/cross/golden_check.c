@@ -28,17 +28,20 @@ typedef struct line {
   unsigned len;
 } line;
 
+/* Appends s (truncated at the buffer's end). */
 static void put(line* b, const char* s) {
   while (*s != '\0' && b->len + 1u < sizeof b->text) b->text[b->len++] = *s++;
   b->text[b->len] = '\0';
 }
 
+/* Appends s padded with spaces to `width` characters. */
 static void put_padded(line* b, const char* s, unsigned width) {
   const unsigned start = b->len;
   put(b, s);
   while (b->len < start + width) put(b, " ");
 }
 
+/* Appends v in decimal. */
 static void put_u32(line* b, uint32_t v) {
   char d[11];
   int n = 0;
@@ -53,6 +56,7 @@ static void put_u32(line* b, uint32_t v) {
   }
 }
 
+/* Appends v as 0x followed by 8 hex digits. */
 static void put_hex32(line* b, uint32_t v) {
   static const char digits[] = "0123456789abcdef";
   char s[11] = "0x";
@@ -61,7 +65,7 @@ static void put_hex32(line* b, uint32_t v) {
   put(b, s);
 }
 
-/* x as d.ddde±XX (rounded to 4 significant digits). */
+/* Appends x as d.ddde±XX (4 significant digits). */
 static void put_sci(line* b, golden_real x) {
   if (x != x) {
     put(b, "nan");
@@ -99,6 +103,7 @@ static void put_sci(line* b, golden_real x) {
   put(b, s);
 }
 
+/* Ends the line, writes it to the console and empties the buffer. */
 static void flush(line* b) {
   put(b, "\n");
   console_write(b->text);
@@ -106,6 +111,7 @@ static void flush(line* b) {
   b->text[0] = '\0';
 }
 
+/* |a − b| without libm. */
 static golden_real abs_diff(golden_real a, golden_real b) { return a > b ? a - b : b - a; }
 
 /* Largest component difference over the checkpoints, of the quaternion (rate == 0) or the rate. */

@@ -55,11 +55,13 @@ template <typename A, typename B> double max_diff(const A* a, const B* b, bool r
   return m;
 }
 
+// Reports a failed C API call of scenario i; returns false.
 bool fail(const char* what, int i, attsim_status s) {
   std::fprintf(stderr, "attsim_golden_gen: %s of scenario %s failed: %s\n", what, kNames[i], attsim_status_name(s));
   return false;
 }
 
+// Runs scenario i (plain, nudged, torque-off) and derives its tolerances; false on any failure.
 bool compute(int i, Scenario& sc, uint32_t& digest_f, uint32_t& digest_d) {
   attsim_status s = golden_run_f(i, 0u, 0u, sc.f, &digest_f);
   if (s != ATTSIM_OK) return fail("float run", i, s);
@@ -107,6 +109,7 @@ bool compute(int i, Scenario& sc, uint32_t& digest_f, uint32_t& digest_d) {
   return true;
 }
 
+// Exact C literal of x (hexadecimal floating point; float ones with the f suffix).
 std::string hex(double x) {
   char b[64];
   std::snprintf(b, sizeof b, "%a", x);
@@ -114,6 +117,7 @@ std::string hex(double x) {
 }
 std::string hex(float x) { return hex(double(x)) + "f"; }
 
+// Writes one scalar's golden_vectors header through a temporary file renamed into place.
 template <typename State, typename Tol>
 bool write_header(const std::string& path, const char* scalar, const Scenario* sc, State Scenario::*states,
                   Tol Scenario::*tol, uint32_t digest) {
