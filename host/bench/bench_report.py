@@ -145,7 +145,7 @@ def main():
         key = f"{scalar}_{mix}" if impl == "attsim" else f"{impl}_{scalar}_{mix}"
         ns[key] = round(s["median"], 2)
         spread[key] = {k: round(v, 2) if isinstance(v, float) else v for k, v in s.items() if k != "median"}
-    for key in [k for k in ns if k.startswith(("double_", "float_"))]:
+    for key in [k for k in ns if k.startswith(("double_", "float_")) and f"odeint_{k}" in ns]:
         ratios[f"{key}_vs_odeint"] = round(ns[key] / ns[f"odeint_{key}"], 3)
         ratios[f"{key}_vs_plain"] = round(ns[key] / ns[f"plain_{key}"], 3)
     result["host_ns_per_step"] = ns
@@ -229,6 +229,10 @@ def main():
     table(f"host: ns per RK4 step, median CPU time of {a.repetitions} repetitions ({result['machine']['cpu']}, "
           f"load {result['machine']['load_average_1min_at_start']})",
           ["case", "attsim", "min-max", "odeint", "plain", "/odeint", "/plain"], rows)
+    table("host: one right-hand-side evaluation, all torques (median CPU ns)",
+          ["scalar", "independent (throughput)", "chained (latency)", "4 x chained", "attsim step"],
+          [[s, f"{ns[f'rhs-independent_{s}_all']:.1f}", f"{ns[f'rhs-chained_{s}_all']:.1f}",
+            f"{4 * ns[f'rhs-chained_{s}_all']:.1f}", f"{ns[f'{s}_all']:.1f}"] for s in ("double", "float")])
     table(f"flop floor: counted flops / scalar throughput {flops_per_ns:.2f} flop/ns",
           ["case", "flops/step", "floor ns", "attsim ns", "attsim/floor"],
           [[f"double {m}", f"{flops[m]['step']['flops']:.0f}", f"{floor['double_' + m]['floor_ns']:.1f}",

@@ -4,7 +4,8 @@
 // RK4 step of the case's dt with the quaternion renormalised, so Google Benchmark's time per iteration
 // is the time per step [ns]. Before timing, the three implementations are run side by side for
 // `agreement_steps` steps and must agree (the comparison is only fair if they compute the same thing);
-// the program exits non-zero otherwise. A scalar-throughput probe (scalar/flops) gives the machine's
+// the program exits non-zero otherwise. rhs-independent/rhs-chained time one right-hand-side evaluation
+// (throughput and latency: see those functions). A scalar-throughput probe (scalar/flops) gives the machine's
 // rate of independent scalar multiply-adds, the denominator of the flop floor (docs/performance.md).
 // Run by host/bench/bench_report.py (make bench) with repetitions; any Google Benchmark flag works.
 #include <cmath>
@@ -124,6 +125,31 @@ template <typename T> bool agree(TorqueMix mix, double tol) {
   return ok;
 }
 
+/// One right-hand-side evaluation per iteration at a fixed state: evaluations independent of each other,
+/// so the core may overlap them (the throughput of sys(x, dxdt, t)).
+template <typename T> void rhs_independent(benchmark::State& state, TorqueMix mix) {
+  AttsimRunner<T> a(attsim::host::bench::bench_params<T>(mix));
+  const attsim::StateVector<T> x = a.state();
+  attsim::StateVector<T> dxdt;
+  for (auto _ : state) {
+    a.sim.dynamics()(x, dxdt, T(1));
+    benchmark::DoNotOptimize(dxdt);
+  }
+}
+
+/// One evaluation per iteration whose input depends on the previous output, as the RK4 stages do
+/// (the latency of sys(x, dxdt, t)); the state moves by 1e-9 of the derivative, so it stays put.
+template <typename T> void rhs_chained(benchmark::State& state, TorqueMix mix) {
+  AttsimRunner<T> a(attsim::host::bench::bench_params<T>(mix));
+  const attsim::StateVector<T> x0 = a.state();
+  attsim::StateVector<T> x = x0, dxdt;
+  for (auto _ : state) {
+    a.sim.dynamics()(x, dxdt, T(1));
+    x = x0 + T(1e-9) * dxdt;
+  }
+  benchmark::DoNotOptimize(x);
+}
+
 template <typename T> void register_all(const char* scalar) {
   for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
     const std::string suffix = std::string("/") + scalar + "/" + attsim::host::bench::mix_name(mix);
@@ -131,6 +157,9 @@ template <typename T> void register_all(const char* scalar) {
     benchmark::RegisterBenchmark(("odeint" + suffix).c_str(), odeint_case<T>, mix);
     benchmark::RegisterBenchmark(("plain" + suffix).c_str(), plain_case<T>, mix);
   }
+  const std::string all = std::string("/") + scalar + "/all";
+  benchmark::RegisterBenchmark(("rhs-independent" + all).c_str(), rhs_independent<T>, TorqueMix::all);
+  benchmark::RegisterBenchmark(("rhs-chained" + all).c_str(), rhs_chained<T>, TorqueMix::all);
 }
 
 }  // namespace
