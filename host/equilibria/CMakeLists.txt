@@ -14,6 +14,3 @@ add_library(attsim::host_equilibria ALIAS attsim_host_equilibria)
 target_include_directories(attsim_host_equilibria PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(attsim_host_equilibria PUBLIC attsim::firmware)
 target_compile_options(attsim_host_equilibria PRIVATE ${ATTSIM_WARNINGS})
-# Where the plot scripts live, for the map and branches verbs.
-target_compile_definitions(attsim_host_equilibria PRIVATE
-  ATTSIM_PLOTS_DIR="${PROJECT_SOURCE_DIR}/host/plots")

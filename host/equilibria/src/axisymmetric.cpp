@@ -32,9 +32,15 @@ int axisymmetric_case(const Eigen::Matrix3d& C_OB, double tol) {
   return 0;
 }
 
-bool sufficient_condition(int case_id, double x, double m, double A_minus_B) {
+bool paper_sufficient_condition(int case_id, double x, double m, double A_minus_B) {
   if (case_id == 1) return A_minus_B < 0.0 && x * (m + 3.0 * x * x * x) < 0.0 && 3.0 * x * x + m * x - 4.0 < 0.0;
   if (case_id == 2) return A_minus_B > 0.0 && x * (x * (4.0 * x * x - 1.0) + m) > 0.0 && x * (m - x * x * x) > 0.0;
+  return false;
+}
+
+bool positive_definite_condition(int case_id, double x, double m, double A_minus_B) {
+  if (case_id == 1) return A_minus_B < 0.0 && x * (3.0 * x + m) < 0.0;
+  if (case_id == 2) return A_minus_B > 0.0 && x * (m - x) > 0.0;
   return false;
 }
 

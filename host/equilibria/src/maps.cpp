@@ -69,7 +69,8 @@ std::vector<BranchPoint> branches(const BranchOptions& o) {
       b.n = n;
       b.equilibrium = e;
       b.case_id = axisymmetric_case(e.C_OB);
-      b.sufficient_condition = sufficient_condition(b.case_id, e.C_OB(0, 0), o.m, A_minus_B);
+      b.paper_condition = paper_sufficient_condition(b.case_id, e.C_OB(0, 0), o.m, A_minus_B);
+      b.rederived_condition = positive_definite_condition(b.case_id, e.C_OB(0, 0), o.m, A_minus_B);
       b.branch = -1;
       current.push_back(b);
     }

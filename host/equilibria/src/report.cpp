@@ -3,13 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
-
-#include <unistd.h>
 
 #include "attsim/equilibria/axisymmetric.hpp"
-#include "attsim/equilibria/error.hpp"
 #include "attsim/math/angles.hpp"
 
 namespace attsim::equilibria {
@@ -38,12 +33,6 @@ std::string json_matrix(const Eigen::Matrix3d& C) {
 
 std::string json_angles(const Eigen::Vector3d& a) {
   return "[" + num(a(0) * kDeg) + ", " + num(a(1) * kDeg) + ", " + num(a(2) * kDeg) + "]";
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 }  // namespace
@@ -143,51 +132,19 @@ std::string count_map_csv(const std::vector<CountCell>& cells) {
 }
 
 std::string branches_csv(double m, const std::vector<BranchPoint>& points) {
-  std::string c = "m,n,branch,case,a11,a21,a31,energy_minimum,sufficient_condition,linear_stability,pitch_deg,yaw_deg,roll_deg\n";
+  std::string c =
+      "m,n,branch,case,a11,a21,a31,energy_minimum,paper_condition,rederived_condition,linear_stability,pitch_deg,"
+      "yaw_deg,roll_deg\n";
   char line[400];
   for (const BranchPoint& b : points) {
     const Equilibrium& e = b.equilibrium;
-    std::snprintf(line, sizeof line, "%.10g,%.10g,%d,%d,%.15g,%.15g,%.15g,%d,%d,%s,%.10g,%.10g,%.10g\n", m, b.n,
+    std::snprintf(line, sizeof line, "%.10g,%.10g,%d,%d,%.15g,%.15g,%.15g,%d,%d,%d,%s,%.10g,%.10g,%.10g\n", m, b.n,
                   b.branch, b.case_id, e.C_OB(0, 0), e.C_OB(1, 0), e.C_OB(2, 0), e.energy_minimum ? 1 : 0,
-                  b.sufficient_condition ? 1 : 0, to_string(e.linear.stability), e.angles(0) * kDeg,
+                  b.paper_condition ? 1 : 0, b.rederived_condition ? 1 : 0, to_string(e.linear.stability), e.angles(0) * kDeg,
                   e.angles(1) * kDeg, e.angles(2) * kDeg);
     c += line;
   }
   return c;
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw EquilibriaError("cannot write " + path + " (cannot create " + tmp + ")");
-    f << content;
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw EquilibriaError("cannot write " + path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw EquilibriaError("cannot rename the temporary file into " + path);
-  }
-}
-
-std::string run_plot(const std::string& script, const std::string& csv, const std::string& png,
-                     const std::vector<std::string>& extra_args) {
-  const char* python = "/usr/bin/python3";
-  if (::access(python, X_OK) != 0) return "plot skipped: /usr/bin/python3 not found";
-  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
-    return "plot skipped: matplotlib not available to /usr/bin/python3 (Debian: python3-matplotlib)";
-  const char* env_dir = std::getenv("ATTSIM_PLOTS_DIR");
-  const std::string dir = env_dir ? env_dir : ATTSIM_PLOTS_DIR;
-  const std::string path = dir + "/" + script;
-  if (::access(path.c_str(), R_OK) != 0) return "plot skipped: " + path + " not found";
-  std::string cmd = std::string(python) + " " + shell_quote(path) + " " + shell_quote(csv) + " " + shell_quote(png);
-  for (const std::string& a : extra_args) cmd += " " + shell_quote(a);
-  if (std::system(cmd.c_str()) != 0) return "plot skipped: " + script + " failed";
-  return "";
 }
 
 }  // namespace attsim::equilibria

@@ -3,7 +3,8 @@
 // Fig. 4: the number of equilibria of the axisymmetric satellite over the (m, n) plane (16 inside the
 // astroid m^(2/3) + n^(2/3) = 1, 12 up to m^(2/3) + n^(2/3) = 3^(2/3), 8 outside). Figs. 5–23: a11 of every
 // equilibrium against n at fixed m, with the branches meeting the sufficient condition marked. Both use
-// axisymmetric_satellite(m, n) and count what find_equilibria returns; nothing is drawn from the formulas.
+// axisymmetric_satellite(m, n) and count what find_equilibria returns; nothing is drawn from the formulas
+// (the conditions of paper 2 are evaluated alongside, for comparison).
 // Grid points sit at cell centres, so the degenerate line n = 0 (h along the symmetry axis) is not sampled
 // when the cell count across it is even.
 #pragma once
@@ -49,7 +50,8 @@ struct BranchPoint {
   double n = 0.0;                  //!< [-]
   int branch = 0;                  //!< [-] continuation label: same label, same branch from one n to the next
   int case_id = 0;                 //!< [-] paper 2's case (1: a21 = 0, 2: a31 = 0; 0 neither)
-  bool sufficient_condition = false;  //!< paper 2's (27)/(30) at this a11
+  bool paper_condition = false;    //!< paper 2's (27)/(30) as printed, at this a11
+  bool rederived_condition = false;  //!< the re-derived positive-definiteness condition (axisymmetric.hpp)
   Equilibrium equilibrium;         //!< the equilibrium as found
 };
 

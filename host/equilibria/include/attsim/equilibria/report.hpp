@@ -4,7 +4,6 @@
 // [row Z]], "residual_torque": N m, "energy_minimum": bool, "linear_stability": "stable"|"unstable"|
 // "undetermined", "eigenvalues": [[re, im] ×6] (1/s), "potential": J, "morse_index": k,
 // "hessian_eigenvalues": [J/rad² ×3], "verify": {...} when run}], "degenerate": [...], "count": N, ...}.
-// Files are written to a temporary name and renamed into place, so none is ever half-written.
 #pragma once
 
 #include <string>
@@ -25,17 +24,8 @@ std::string equilibria_json(const EquilibriumSet& s, const std::vector<VerifyRes
 /// CSV of the count map: m, n, count, degenerate_sets, morse_check_passed.
 std::string count_map_csv(const std::vector<CountCell>& cells);
 
-/// CSV of the branches: m, n, branch, case, a11, a21, a31, energy_minimum, sufficient_condition,
-/// linear_stability, pitch_deg, yaw_deg, roll_deg.
+/// CSV of the branches: m, n, branch, case, a11, a21, a31, energy_minimum, paper_condition,
+/// rederived_condition, linear_stability, pitch_deg, yaw_deg, roll_deg.
 std::string branches_csv(double m, const std::vector<BranchPoint>& points);
-
-/// Writes `content` to `path` through a temporary file in the same directory; throws EquilibriaError naming
-/// the path when that fails.
-void write_file_atomically(const std::string& path, const std::string& content);
-
-/// Runs host/plots/<script> with /usr/bin/python3 on `csv` to make `png`. Returns "" on success, otherwise a
-/// one-line note saying why the plot was skipped (no /usr/bin/python3, no matplotlib, or the script failed).
-std::string run_plot(const std::string& script, const std::string& csv, const std::string& png,
-                     const std::vector<std::string>& extra_args = {});
 
 }  // namespace attsim::equilibria
