@@ -45,7 +45,7 @@ std::string equilibria_table(const EquilibriumSet& s, const std::vector<VerifyRe
                 s.morse_alternating_sum);
   t += line;
   std::snprintf(line, sizeof line, "%3s %9s %9s %9s %13s %11s %5s %6s %12s %12s", "#", "pitch[deg]", "yaw[deg]",
-                "roll[deg]", "V [J]", "|M| [N m]", "index", "E min", "linear", "max Re l[1/s]");
+                "roll[deg]", "V [J]", "|M| [N m]", "index", "E min", "linear", "max Re λ [1/s]");
   t += line;
   if (!verify.empty()) t += "   max dev [rad]  verify";
   t += "\n";

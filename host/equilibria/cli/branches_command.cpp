@@ -1,0 +1,89 @@
+// branches_command.cpp — `attsim branches --m M [-o FILE.png]`: paper 2's Figs. 5–23 recomputed.
+//
+// a11 of every equilibrium of the axisymmetric satellite against n in [−6, 6] at fixed m, by the numeric
+// finder; branches whose second variation is positive definite drawn dashed, and the points where
+// paper 2's printed conditions (27)/(30) hold without it marked. The CSV goes beside the PNG.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "attsim/equilibria/error.hpp"
+#include "attsim/equilibria/maps.hpp"
+#include "attsim/equilibria/report.hpp"
+#include "cli/cli_support.hpp"
+#include "cli/output_files.hpp"
+#include "cli/plots.hpp"
+
+namespace attsim::cli {
+namespace {
+
+struct BranchesOptions {
+  double m = 0.0;                     //!< paper 2's m (required)
+  std::string png;                    //!< plot; default out/branches_m<M>.png
+  int samples = 480;                  //!< values of n
+  std::vector<double> n_range{-6.0, 6.0};
+  bool plot = true;                   //!< draw the PNG
+};
+
+void run_branches(const BranchesOptions& o) {
+  if (o.samples < 2 || o.samples > 100000) fail("branches", "--samples must lie in [2, 100000]");
+  equilibria::BranchOptions bo;
+  bo.m = o.m;
+  bo.samples = o.samples;
+  bo.n_min = o.n_range[0], bo.n_max = o.n_range[1];
+  char name[64];
+  std::snprintf(name, sizeof name, "out/branches_m%g.png", o.m);
+  const std::filesystem::path png(o.png.empty() ? std::string(name) : o.png);
+  if (png.extension() != ".png") fail("branches", "-o must name a .png file (the CSV is written beside it)");
+  const std::string csv = std::filesystem::path(png).replace_extension(".csv").string();
+  std::vector<equilibria::BranchPoint> pts;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    pts = equilibria::branches(bo);
+  } catch (const equilibria::EquilibriaError& e) {
+    fail("branches", e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (png.has_parent_path()) make_output_dir_or_fail("branches", png.parent_path().string());
+  const std::string body = equilibria::branches_csv(o.m, pts);
+  write_file_or_fail("branches", csv, [&](std::FILE* f) { std::fputs(body.c_str(), f); });
+
+  std::set<int> labels;
+  int minima = 0, printed_only = 0;
+  for (const auto& b : pts) {
+    labels.insert(b.branch);
+    minima += b.equilibrium.energy_minimum;
+    printed_only += b.paper_condition && !b.equilibrium.energy_minimum;
+  }
+  std::string note;
+  const bool plotted = o.plot && draw_plot("equilibria_branches.py", csv, png.string(), note);
+  std::printf("attsim branches: m = %g, %d values of n in [%g, %g], %.2f s\n", o.m, o.samples, bo.n_min, bo.n_max,
+              seconds);
+  std::printf("%zu equilibria on %zu branch labels; %d energy minima; %d where paper 2's printed (27)/(30) hold "
+              "but the second variation is not positive definite\n",
+              pts.size(), labels.size(), minima, printed_only);
+  std::printf("table: %s%s%s\n", csv.c_str(), plotted ? ", plot: " : "", plotted ? png.string().c_str() : "");
+  std::fflush(stdout);
+  if (o.plot && !plotted) std::fprintf(stderr, "attsim branches: %s\n", note.c_str());
+}
+
+}  // namespace
+
+void add_branches_command(CLI::App& app) {
+  auto o = std::make_shared<BranchesOptions>();
+  CLI::App* sub = app.add_subcommand("branches", "a11 of every equilibrium against n at fixed m (paper 2, Figs. 5-23)");
+  sub->add_option("--m", o->m, "Paper 2's m = h1/(A - B)")->required();
+  sub->add_option("-o,--output", o->png, "PNG to write (default out/branches_m<M>.png; the CSV goes beside it)");
+  sub->add_option("--samples", o->samples, "Values of n")->capture_default_str();
+  sub->add_option("--n-range", o->n_range, "Range of n")->expected(2)->capture_default_str();
+  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw the PNG");
+  sub->callback([o] { run_branches(*o); });
+}
+
+}  // namespace attsim::cli

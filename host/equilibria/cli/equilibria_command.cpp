@@ -1,0 +1,100 @@
+// equilibria_command.cpp — `attsim equilibria [SCENARIO] [--json] [--verify]`.
+//
+// Every relative equilibrium of the scenario's satellite in the orbital frame (gravity gradient and drag
+// on any circular orbit; the magnet and the shell on an equatorial one), with its stability: energy minimum
+// (positive definite second variation of E) and the verdict of the linearisation. --verify runs the
+// firmware's RK4 from each equilibrium perturbed by 1e-3 rad for 20 orbits and exits with status 2 when a
+// run contradicts the classification.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "attsim/equilibria/error.hpp"
+#include "attsim/equilibria/finder.hpp"
+#include "attsim/equilibria/report.hpp"
+#include "attsim/equilibria/verification.hpp"
+#include "cli/cli_support.hpp"
+
+namespace attsim::cli {
+namespace {
+
+struct EquilibriaOptions {
+  std::string scenario;                    //!< file, or "" for the default
+  bool json = false;                       //!< one JSON object on stdout instead of the table
+  bool verify = false;                     //!< run the firmware from each perturbed equilibrium
+  int starts = equilibria::FinderOptions{}.starts;  //!< first round of Newton starts
+  double orbits = equilibria::VerifyOptions{}.orbits;  //!< length of each verification run
+};
+
+void run_equilibria(const EquilibriaOptions& o) {
+  if (o.starts < 8 || o.starts > 1000000) fail("equilibria", "--starts must lie in [8, 1000000]");
+  if (!(o.orbits > 0.0 && o.orbits <= 1000.0)) fail("equilibria", "--orbits must lie in (0, 1000]");
+  const host::Scenario s = load_scenario_or_fail("equilibria", o.scenario);
+  equilibria::FinderOptions fo;
+  fo.starts = o.starts;
+  fo.max_starts = std::max(fo.max_starts, 16 * o.starts);
+  equilibria::EquilibriumSet set;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    set = equilibria::find_equilibria(s.params, fo);
+  } catch (const equilibria::EquilibriaError& e) {
+    fail("equilibria", e.what());
+  }
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  std::vector<equilibria::VerifyResult> verify;
+  int contradictions = 0;
+  double verify_s = 0.0;
+  if (o.verify) {
+    equilibria::VerifyOptions vo;
+    vo.orbits = o.orbits;
+    const auto v0 = std::chrono::steady_clock::now();
+    try {
+      for (const auto& e : set.equilibria) {
+        verify.push_back(equilibria::verify_equilibrium(s.params, e, vo));
+        contradictions += verify.back().verdict == equilibria::VerifyVerdict::contradiction;
+      }
+    } catch (const equilibria::EquilibriaError& e) {
+      fail("equilibria", e.what());
+    }
+    verify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - v0).count();
+  }
+
+  if (o.json) {
+    std::fputs(equilibria::equilibria_json(set, verify).c_str(), stdout);
+  } else {
+    std::printf("attsim equilibria: %s — found in %.1f ms\n", s.source.c_str(), ms);
+    std::fputs(equilibria::equilibria_table(set, verify).c_str(), stdout);
+    if (o.verify) {
+      std::printf("verify: firmware RK4 from each equilibrium perturbed by %.0e rad, %.0f orbits, %.2f s in all; "
+                  "bounded/grew below/above %.2f rad\n",
+                  equilibria::VerifyOptions{}.perturbation, o.orbits, verify_s, equilibria::VerifyOptions{}.bound);
+    }
+  }
+  std::fflush(stdout);
+  if (!set.morse_check_passed && set.degenerate.empty())
+    std::fprintf(stderr, "attsim equilibria: warning: the Morse check did not close (sum %d): the list may be "
+                 "incomplete; try more --starts\n", set.morse_alternating_sum);
+  if (contradictions > 0)
+    fail("equilibria", std::to_string(contradictions) + " RK4 run(s) contradict the linear classification",
+         kExitOutOfTolerance);
+}
+
+}  // namespace
+
+void add_equilibria_command(CLI::App& app) {
+  auto o = std::make_shared<EquilibriaOptions>();
+  CLI::App* sub = app.add_subcommand("equilibria", "Every relative equilibrium in the orbital frame and its stability");
+  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
+  sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
+  sub->add_flag("--verify", o->verify, "Check each classification with the firmware RK4 from a 1e-3 rad offset");
+  sub->add_option("--starts", o->starts, "First round of Newton starts on SO(3)")->capture_default_str();
+  sub->add_option("--orbits", o->orbits, "Length of each --verify run in orbits")->capture_default_str();
+  sub->callback([o] { run_equilibria(*o); });
+}
+
+}  // namespace attsim::cli
