@@ -13,3 +13,22 @@ set(equilibria_tests
 foreach(t IN LISTS equilibria_tests)
   attsim_add_test(host_equilibria_${t} ${t}.cpp LIBS attsim_host_equilibria)
 endforeach()
+
+# The verbs end to end: status and output of `attsim equilibria`, `map` and `branches` (about 2 s in all).
+if(TARGET attsim)
+  set(scn ${CMAKE_CURRENT_SOURCE_DIR}/scenarios)
+  function(attsim_cli_check name args rc expect)
+    add_test(NAME host_equilibria_cli_${name}
+             COMMAND ${CMAKE_COMMAND} -DATTSIM=$<TARGET_FILE:attsim> "-DARGS=${args}" -DEXPECT_RC=${rc}
+                     "-DEXPECT=${expect}" ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+  endfunction()
+  attsim_cli_check(triaxial_verify "equilibria|${scn}/triaxial_gravity_gradient.toml|--verify" 0
+                   "24 isolated relative equilibria" "-DREJECT=contradiction")
+  attsim_cli_check(default_json "equilibria|--json" 0 "\"linear_stability\": \"stable\"")
+  attsim_cli_check(inclined_magnet "equilibria|${scn}/inclined_with_magnet.toml" 1 "orbit.inclination = 51.6")
+  attsim_cli_check(map "map|--resolution|12|--no-plot|-o|${CMAKE_CURRENT_BINARY_DIR}/map_check.png" 0
+                   "agree with paper 2's astroid regions: 144 of 144")
+  attsim_cli_check(branches "branches|--m|2|--samples|48|--no-plot|-o|${CMAKE_CURRENT_BINARY_DIR}/branches_check.png" 0
+                   "energy minima")
+  attsim_cli_check(bad_output "map|--resolution|4|-o|${CMAKE_CURRENT_BINARY_DIR}/map.txt" 1 "-o must name a .png")
+endif()

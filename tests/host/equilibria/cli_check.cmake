@@ -1,0 +1,15 @@
+# cli_check.cmake — runs `attsim` once and checks its exit status and output (stdout and stderr together).
+#   cmake -DATTSIM=<exe> -DARGS=<arg|arg|...> -DEXPECT_RC=<n> -DEXPECT=<regex> [-DREJECT=<regex>] -P cli_check.cmake
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${ATTSIM} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(all "${out}${err}")
+if(NOT rc STREQUAL EXPECT_RC)
+  message(FATAL_ERROR "attsim ${args}: exit status ${rc}, expected ${EXPECT_RC}\n${all}")
+endif()
+if(NOT all MATCHES "${EXPECT}")
+  message(FATAL_ERROR "attsim ${args}: output does not match '${EXPECT}'\n${all}")
+endif()
+if(DEFINED REJECT AND all MATCHES "${REJECT}")
+  message(FATAL_ERROR "attsim ${args}: output matches '${REJECT}'\n${all}")
+endif()
+message(STATUS "attsim ${args}: status ${rc} as expected\n${all}")
