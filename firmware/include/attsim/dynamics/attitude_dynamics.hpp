@@ -37,8 +37,12 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
   }
 
-  /// Attitude, orbital axes and field in body axes for state x at time t [s] (inlined: see core/inline.hpp).
-  ATTSIM_ALWAYS_INLINE TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept {
+  /// Attitude, orbital axes and field in body axes for state x at time t [s].
+  TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept { return stage_context(x, t); }
+
+  /// context(x, t), always inlined: the right-hand side's own copy, whose context stays in registers
+  /// (core/inline.hpp); telemetry and the Jacobi integral share the out-of-line context() (less flash).
+  ATTSIM_ALWAYS_INLINE TorqueContext<T> stage_context(const StateVector<T>& x, T t) const noexcept {
     TorqueContext<T> c;
     c.C_OB = dcm_from_quaternion<T>(x.template head<4>());
     c.X_B = c.C_OB.row(0).transpose();
@@ -69,7 +73,7 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
 
   /// dxdt = f(x, t).
   void operator()(const StateVector<T>& x, StateVector<T>& dxdt, T t) const noexcept {
-    const TorqueContext<T> c = context(x, t);
+    const TorqueContext<T> c = stage_context(x, t);
     const T w0 = x(4), w1 = x(5), w2 = x(6);
     // q̇ = q ⊗ (0, ω_rel/2), written out: the zero scalar part costs nothing.
     const T h0 = T(0.5) * (w0 - omega0 * c.Y_B(0));
