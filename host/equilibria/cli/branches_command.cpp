@@ -2,7 +2,8 @@
 //
 // a11 of every equilibrium of the axisymmetric satellite against n in [−6, 6] at fixed m, by the numeric
 // finder; branches whose second variation is positive definite drawn dashed, and the points where
-// paper 2's printed conditions (27)/(30) hold without it marked. The CSV goes beside the PNG.
+// paper 2's printed conditions (27)/(30) hold without it marked. The CSV goes beside the PNG. Prints the
+// bifurcation values of n (bisection on the numeric count) and the energy-minimum branches per case.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -54,12 +56,24 @@ void run_branches(const BranchesOptions& o) {
   const std::string body = equilibria::branches_csv(o.m, pts);
   write_file_or_fail("branches", csv, [&](std::FILE* f) { std::fputs(body.c_str(), f); });
 
+  std::vector<equilibria::Bifurcation> folds;
+  try {
+    folds = equilibria::bifurcations(bo, pts);
+  } catch (const equilibria::EquilibriaError& e) {
+    fail("branches", e.what());
+  }
   std::set<int> labels;
+  // Branch labels per case and side of n = 0 with energy minima, and with the printed conditions only.
+  std::set<int> minimum_labels[2][2], printed_labels[2][2];
   int minima = 0, printed_only = 0;
   for (const auto& b : pts) {
     labels.insert(b.branch);
     minima += b.equilibrium.energy_minimum;
     printed_only += b.paper_condition && !b.equilibrium.energy_minimum;
+    if (b.case_id < 1) continue;
+    const int c = b.case_id - 1, side = b.n > 0 ? 1 : 0;
+    if (b.equilibrium.energy_minimum) minimum_labels[c][side].insert(b.branch);
+    if (b.paper_condition && !b.equilibrium.energy_minimum) printed_labels[c][side].insert(b.branch);
   }
   std::string note;
   const bool plotted = o.plot && draw_plot("equilibria_branches.py", csv, png.string(), note);
@@ -68,6 +82,14 @@ void run_branches(const BranchesOptions& o) {
   std::printf("%zu equilibria on %zu branch labels; %d energy minima; %d where paper 2's printed (27)/(30) hold "
               "but the second variation is not positive definite\n",
               pts.size(), labels.size(), minima, printed_only);
+  for (int c = 0; c < 2; ++c)
+    for (int side = 0; side < 2; ++side)
+      if (!minimum_labels[c][side].empty() || !printed_labels[c][side].empty())
+        std::printf("case %d, n %s 0: %zu equilibrium branches are energy minima; %zu more meet only the printed "
+                    "(27)/(30)\n", c + 1, side ? ">" : "<", minimum_labels[c][side].size(), printed_labels[c][side].size());
+  for (const auto& f : folds)
+    std::printf("bifurcation at n = %+.6f: case %d loses equilibria, %d -> %d going away from n = 0\n", f.n, f.case_id,
+                f.count_inner, f.count_outer);
   std::printf("table: %s%s%s\n", csv.c_str(), plotted ? ", plot: " : "", plotted ? png.string().c_str() : "");
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim branches: %s\n", note.c_str());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "attsim/equilibria/axisymmetric.hpp"
 #include "attsim/equilibria/error.hpp"
@@ -96,6 +97,58 @@ std::vector<BranchPoint> branches(const BranchOptions& o) {
       if (b.branch < 0) b.branch = next_label++;
     out.insert(out.end(), current.begin(), current.end());
     previous = current;
+  }
+  return out;
+}
+
+namespace {
+
+// Numbers of case-1 and case-2 equilibria at (m, n).
+std::pair<int, int> case_counts(double m, double n, const FinderOptions& o) {
+  int c1 = 0, c2 = 0;
+  for (const Equilibrium& e : find_equilibria(axisymmetric_satellite(m, n), o).equilibria) {
+    const int c = axisymmetric_case(e.C_OB);
+    c1 += c == 1;
+    c2 += c == 2;
+  }
+  return {c1, c2};
+}
+
+}  // namespace
+
+std::vector<Bifurcation> bifurcations(const BranchOptions& o, const std::vector<BranchPoint>& points,
+                                      double tolerance) {
+  // Counts per sampled n, in order.
+  std::vector<std::pair<double, int>> counts;
+  for (const BranchPoint& b : points) {
+    if (counts.empty() || counts.back().first != b.n)
+      counts.emplace_back(b.n, 1);
+    else
+      ++counts.back().second;
+  }
+  std::vector<Bifurcation> out;
+  for (std::size_t k = 1; k < counts.size(); ++k) {
+    if (counts[k].second == counts[k - 1].second) continue;
+    double lo = counts[k - 1].first, hi = counts[k].first;
+    if (lo < 0.0 && hi > 0.0) continue;  // across n = 0, where A − B changes sign: not a fold
+    const auto total = [&](double n) {
+      const auto c = case_counts(o.m, n, o.finder);
+      return c.first + c.second;
+    };
+    const int c_lo = total(lo);
+    while (hi - lo > tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (total(mid) == c_lo ? lo : hi) = mid;
+    }
+    Bifurcation b;
+    b.n = 0.5 * (lo + hi);
+    const auto a = case_counts(o.m, lo, o.finder), z = case_counts(o.m, hi, o.finder);
+    const bool one = a.first != z.first, two = a.second != z.second;
+    b.case_id = one && !two ? 1 : (two && !one ? 2 : 0);
+    const bool inner_is_lo = std::fabs(lo) < std::fabs(hi);
+    b.count_inner = inner_is_lo ? a.first + a.second : z.first + z.second;
+    b.count_outer = inner_is_lo ? z.first + z.second : a.first + a.second;
+    out.push_back(b);
   }
   return out;
 }

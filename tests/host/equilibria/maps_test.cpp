@@ -77,3 +77,20 @@ TEST(Maps, BadRangesAreRejectedNamingTheParameter) {
     CHECK(std::string(e.what()).find("n resolution") != std::string::npos);
   }
 }
+
+TEST(Maps, BifurcationsAtFixedMLieOnTheAstroids) {
+  BranchOptions o;
+  o.m = 0.25;
+  o.samples = 48;
+  const std::vector<Bifurcation> f = bifurcations(o, branches(o), 1e-7);
+  LONGS_EQUAL(4, f.size());
+  const double m23 = std::cbrt(o.m * o.m);
+  const double inner = std::pow(1.0 - m23, 1.5), outer = std::pow(std::cbrt(9.0) - m23, 1.5);
+  for (const Bifurcation& b : f) {
+    const bool is_inner = std::fabs(b.n) < 1.0;
+    DOUBLES_EQUAL(is_inner ? inner : outer, std::fabs(b.n), 1e-6);
+    LONGS_EQUAL(is_inner ? 2 : 1, b.case_id);
+    LONGS_EQUAL(is_inner ? 16 : 12, b.count_inner);
+    LONGS_EQUAL(is_inner ? 12 : 8, b.count_outer);
+  }
+}

@@ -58,4 +58,16 @@ struct BranchPoint {
 /// Every equilibrium at every n, branches labelled by continuity of C_OB. Throws EquilibriaError on a bad range.
 std::vector<BranchPoint> branches(const BranchOptions& options);
 
+/// A value of n where the number of equilibria changes at fixed m (a fold: two pairs merge and vanish).
+struct Bifurcation {
+  double n = 0.0;         //!< [-] located by bisection on the numeric count to `tolerance`
+  int case_id = 0;        //!< [-] paper 2's case that loses equilibria (0 if both or neither)
+  int count_inner = 0;    //!< [-] equilibria on the side nearer n = 0
+  int count_outer = 0;    //!< [-] equilibria on the far side
+};
+
+/// Every count change between neighbouring samples of `points` (from branches(options)), refined by bisection.
+std::vector<Bifurcation> bifurcations(const BranchOptions& options, const std::vector<BranchPoint>& points,
+                                      double tolerance = 1e-7);
+
 }  // namespace attsim::equilibria
