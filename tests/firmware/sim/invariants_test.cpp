@@ -93,6 +93,9 @@ TEST(Invariants, MagneticTorqueAloneInAFixedFieldKeepsEnergyAndMomentumAlongTheF
   auto h_along_field = [&] { return p.inertia.cwiseProduct(sim.omega_BN_B()).dot(B_B() / B0); };
   const double E0 = energy(), h0 = h_along_field();
   CHECK(sim.step(ten_orbits(p)) == Status::ok);
-  DOUBLES_EQUAL(0.0, (energy() - E0) / std::fabs(E0), 1e-10);
-  DOUBLES_EQUAL(0.0, (h_along_field() - h0) / std::fabs(h0), 1e-10);
+  // RK4 truncation at dt = 1 s dominates: 1.6e-10 and 6.9e-11 on x86-64, about 160× less at dt = 0.5 s.
+  // The tumbling path, hence the sum of truncation errors, depends on rounding (fused multiply-adds on
+  // Arm give another path), so the bound leaves a factor 6; a wrong torque breaks it by orders.
+  DOUBLES_EQUAL(0.0, (energy() - E0) / std::fabs(E0), 1e-9);
+  DOUBLES_EQUAL(0.0, (h_along_field() - h0) / std::fabs(h0), 1e-9);
 }
