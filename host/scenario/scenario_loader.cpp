@@ -497,10 +497,28 @@ Scenario read_root(Context& ctx, const toml::table& root_table, std::string_view
   return sc;
 }
 
-LoadResult failure(std::string message, std::string key) {
+/// s with control characters written as \xNN, so that a message stays one line whatever the file held
+/// (toml++ quotes the offending text, and a quoted TOML key may contain any character).
+std::string one_line(const std::string& s) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0xf];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+LoadResult failure(const std::string& message, const std::string& key) {
   LoadResult r;
-  r.error = std::move(message);
-  r.key = std::move(key);
+  r.error = one_line(message);
+  r.key = one_line(key);
   return r;
 }
 

@@ -75,23 +75,29 @@ std::string scenario_to_toml(const Scenario& sc) {
   o << "[torques.magnet]                         # permanent dipole\n";
   if (!p.magnet.enabled) o << line("enabled", "false");
   o << line("dipole", vec3(p.magnet.m_B), "A m^2, body axes");
-  o << "[torques.shell]                          # induced magnetization\n";
-  if (!p.shell.enabled) o << line("enabled", "false");
-  switch (f.shell) {
-    case ShellForm::k_axis:
-      o << line("k", num(f.shell_k), "A m^2 per T: m_ind = k (B.e) e");
-      o << line("axis", vec(f.shell_axis), "body axes (normalised)");
-      break;
-    case ShellForm::permeability_volume_axis:
-      o << line("relative_permeability", num(f.shell_relative_permeability), "-, mu_r");
-      o << line("volume", num(f.shell_volume), "m^3; k = (mu_r - 1) V / mu0");
-      o << line("axis", vec(f.shell_axis), "body axes (normalised)");
-      break;
-    case ShellForm::susceptibility:
-      o << line("susceptibility",
-                "[" + vec(p.shell.K.row(0), 3) + ", " + vec(p.shell.K.row(1), 3) + ", " + vec(p.shell.K.row(2), 3) + "]",
-                "A m^2 per T, symmetric: m_ind = K B_B");
-      break;
+  // An absent shell table (off, with the zero axis of an unset form) is left out: a zero axis does not
+  // load back, and a table the loader accepted always has a non-zero one.
+  const bool shell_absent = !p.shell.enabled && f.shell == ShellForm::k_axis &&
+                            f.shell_axis[0] == 0.0 && f.shell_axis[1] == 0.0 && f.shell_axis[2] == 0.0;
+  if (!shell_absent) {
+    o << "[torques.shell]                          # induced magnetization\n";
+    if (!p.shell.enabled) o << line("enabled", "false");
+    switch (f.shell) {
+      case ShellForm::k_axis:
+        o << line("k", num(f.shell_k), "A m^2 per T: m_ind = k (B.e) e");
+        o << line("axis", vec(f.shell_axis), "body axes (normalised)");
+        break;
+      case ShellForm::permeability_volume_axis:
+        o << line("relative_permeability", num(f.shell_relative_permeability), "-, mu_r");
+        o << line("volume", num(f.shell_volume), "m^3; k = (mu_r - 1) V / mu0");
+        o << line("axis", vec(f.shell_axis), "body axes (normalised)");
+        break;
+      case ShellForm::susceptibility:
+        o << line("susceptibility",
+                  "[" + vec(p.shell.K.row(0), 3) + ", " + vec(p.shell.K.row(1), 3) + ", " + vec(p.shell.K.row(2), 3) + "]",
+                  "A m^2 per T, symmetric: m_ind = K B_B");
+        break;
+    }
   }
   o << "[torques.aero]                           # drag at a centre of pressure\n";
   if (!p.aero.enabled) o << line("enabled", "false");

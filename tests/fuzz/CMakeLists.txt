@@ -12,10 +12,16 @@ if(ATTSIM_BUILD_FUZZERS)
   add_custom_target(attsim_fuzzers)
 endif()
 
-# attsim_add_fuzz_target(<name> <source>... [MAX_LEN <bytes>] [DICT <file>] [LIBS <lib>...])
+# attsim_add_fuzz_target(<name> <source>... [MAX_LEN <bytes>] [DICT <file>] [LIBS <lib>...]
+#                        [EXTRA_SEEDS <dir>...])   seeds: corpus/<name>/ plus the EXTRA_SEEDS that exist
 function(attsim_add_fuzz_target name)
-  cmake_parse_arguments(ARG "" "MAX_LEN;DICT" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "MAX_LEN;DICT" "LIBS;EXTRA_SEEDS" ${ARGN})
   set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  foreach(dir IN LISTS ARG_EXTRA_SEEDS)
+    if(IS_DIRECTORY ${dir})
+      list(APPEND seeds ${dir})
+    endif()
+  endforeach()
 
   add_executable(${name}_replay ${ARG_UNPARSED_ARGUMENTS} replay_main.cpp)
   target_include_directories(${name}_replay PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -43,8 +49,13 @@ function(attsim_add_fuzz_target name)
       list(APPEND options -dict=${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DICT})
     endif()
     add_test(NAME fuzz_${name}_short COMMAND ${name}_fuzzer ${options} ${work} ${seeds})
-    set_tests_properties(fuzz_${name}_short PROPERTIES LABELS fuzz TIMEOUT 300)
+    math(EXPR timeout "${ATTSIM_FUZZ_SECONDS} + 120")  # start-up and the final merge on top of the budget
+    set_tests_properties(fuzz_${name}_short PROPERTIES LABELS fuzz TIMEOUT ${timeout})
   endif()
 endfunction()
 
 attsim_add_fuzz_target(c_api c_api_fuzzer.cpp MAX_LEN 512)
+if(TARGET attsim_host_scenario)
+  attsim_add_fuzz_target(scenario_loader scenario_loader_fuzzer.cpp MAX_LEN 4096 DICT scenario_loader.dict
+                         LIBS attsim_host_scenario EXTRA_SEEDS ${PROJECT_SOURCE_DIR}/tests/host/scenario/bad)
+endif()
