@@ -2,8 +2,9 @@
 """bench_report.py — runs attsim's benchmarks and writes out/bench.json (make bench; docs/performance.md).
 
 Steps, each from the build directories make bench prepares:
-  1. host: attsim_bench_step (Google Benchmark) with repetitions; per benchmark the median CPU time per
-     step [ns] and the spread (min, max, stddev) over the repetitions; ratios to Odeint and plain;
+  1. host: attsim_bench_step (Google Benchmark) with repetitions, randomly interleaved (so a change of
+     the machine's load hits every benchmark alike); per benchmark the median CPU time per step [ns]
+     and the spread (min, max, stddev) over the repetitions; ratios to Odeint and plain;
   2. flops: attsim_bench_flops (the counted operations of one step) and the machine's scalar throughput
      (the scalar/flops benchmark), hence the flop floor [ns] and how far the step is from it;
   3. targets: each bare-metal image under qemu-system-arm with the TCG plugin; instructions per step
@@ -60,7 +61,8 @@ def host_benchmarks(exe, repetitions, min_time):
     with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
         out = tmp.name
     p = run([exe, f"--benchmark_repetitions={repetitions}", f"--benchmark_min_time={min_time}",
-             "--benchmark_display_aggregates_only=true", f"--benchmark_out={out}",
+             "--benchmark_display_aggregates_only=true", "--benchmark_enable_random_interleaving=true",
+             f"--benchmark_out={out}",
              "--benchmark_out_format=json"])
     agreement = [l for l in p.stdout.splitlines() if l.startswith("agreement")]
     with open(out) as f:
@@ -132,7 +134,7 @@ def main():
     step_exe = os.path.join(bench_dir, "attsim_bench_step")
     stats, flops_per_ns, agreement, context = host_benchmarks(step_exe, a.repetitions, a.min_time)
     result["commands"]["host"] = (f"{step_exe} --benchmark_repetitions={a.repetitions} "
-                                  f"--benchmark_min_time={a.min_time}")
+                                  f"--benchmark_min_time={a.min_time} --benchmark_enable_random_interleaving=true")
     result["machine"]["benchmark_context"] = {k: context.get(k) for k in ("host_name", "num_cpus", "mhz_per_cpu",
                                                                        "library_build_type") if k in context}
     for line in agreement:
