@@ -27,7 +27,7 @@ constexpr StatusText kStatusText[] = {
     {"null_argument", "a required pointer argument is null"},
     {"not_initialised", "the simulator has not been initialised successfully"},
     {"simulator_faulted", "a previous step failed; initialise the simulator again"},
-    {"step_count_too_large", "the number of steps requested in one call exceeds the limit"},
+    {"step_count_too_large", "the steps requested exceed the per-call limit or the tick counter's range"},
     {"energy_undefined", "the Jacobi integral is not defined for an inclined orbit with magnetic torques"},
 };
 static_assert(sizeof(kStatusText) / sizeof(kStatusText[0]) == static_cast<unsigned>(status_count),

@@ -58,3 +58,18 @@ TEST(DipoleField, RejectsANonPositiveReferenceRadius) {
   p.equatorial = static_cast<double>(INFINITY);
   CHECK(p.validate() == attsim::Status::non_finite_parameter);
 }
+
+TEST(DipoleField, ArgumentOfLatitudeIsReducedWithoutLosingAccuracy) {
+  attsim::DipoleFieldParams<double> p;
+  const attsim::DipoleField<double> f(p, 7.0e6, 0.9);
+  for (double u : {0.3, -2.0, 3.1}) {
+    for (double turns : {1.0, 37.0, -200.0, 5000.0}) {
+      const double u_wound = u + turns * 2.0 * M_PI;  // itself rounded to an ulp of |u_wound|
+      const Vec3<double> a = f.orbital(u), b = f.orbital(u_wound);
+      DOUBLES_EQUAL(0.0, (a - b).norm() / a.norm(), 4e-16 * (1.0 + std::fabs(u_wound)));
+    }
+    DOUBLES_EQUAL(u, attsim::DipoleField<double>::reduce_angle(u + 3.0 * 2.0 * M_PI), 1e-14);
+    const float uf = static_cast<float>(u);
+    DOUBLES_EQUAL(static_cast<double>(uf), static_cast<double>(attsim::DipoleField<float>::reduce_angle(uf + 6.0f * 6.2831853f)), 1e-5);
+  }
+}

@@ -58,7 +58,7 @@ TEST(SimulatorStep, AFailureLateInAMultiStepCallRollsTheWholeCallBack) {
   CHECK(sim.init(p) == Status::ok);
   CHECK(sim.step(1) == Status::ok);
   const attsim::StateVector<float> before = sim.state();
-  const std::uint64_t ticks = sim.ticks();
+  const std::uint32_t ticks = sim.ticks();
   CHECK(sim.step(1000000) == Status::non_finite_state);
   CHECK(std::memcmp(before.data(), sim.state().data(), sizeof(float) * 7) == 0);
   CHECK(sim.ticks() == ticks);

@@ -23,7 +23,7 @@ enum class Status : int {
   null_argument,                 //!< a required pointer argument is null (C API)
   not_initialised,               //!< the simulator was not successfully initialised (C API)
   simulator_faulted,             //!< a previous step failed; re-initialise before stepping again
-  step_count_too_large,          //!< step(n) with n above the per-call limit
+  step_count_too_large,          //!< step(n) with n above the per-call limit or past the last tick
   energy_undefined,              //!< the Jacobi integral does not exist for this configuration
 };
 

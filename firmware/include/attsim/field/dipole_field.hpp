@@ -40,7 +40,16 @@ template <typename T> class DipoleField {
   /// B_O [T] at argument of latitude u [rad].
   Vec3<T> orbital(T u) const noexcept {
     if (constant_in_orbit_frame_) return Vec3<T>(T(0), b0_ * cos_i_, T(0));
-    return Vec3<T>(b0_ * sin_i_ * std::cos(u), b0_ * cos_i_, T(-2) * b0_ * sin_i_ * std::sin(u));
+    const T v = reduce_angle(u);
+    return Vec3<T>(b0_ * sin_i_ * std::cos(v), b0_ * cos_i_, T(-2) * b0_ * sin_i_ * std::sin(v));
+  }
+
+  /// u − 2πk in [−π, π] for the nearest whole k, so sin and cos never take the long-argument path
+  /// (slower, and on newlib a deeper stack) however long the mission. 2π is split Cody–Waite style into
+  /// 6.28125 (exact, 8 significant bits, so k·6.28125 is exact for |k| < 2^16 in float) and the rest.
+  static T reduce_angle(T u) noexcept {
+    const T k = std::floor(u / (T(2) * Constants<T>::pi) + T(0.5));
+    return (u - k * T(6.28125)) - k * T(1.9353071795864769253e-3);
   }
 
   /// True when the field does not rotate in O (i = 0 or 180°): the Jacobi integral then exists.

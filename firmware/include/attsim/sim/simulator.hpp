@@ -70,14 +70,14 @@ template <typename T> class Simulator {
   Status step(std::uint32_t n = 1) noexcept {
     if (!initialised_) return Status::not_initialised;
     if (faulted_) return Status::simulator_faulted;
-    if (n > max_steps_per_call) return Status::step_count_too_large;
+    if (n > max_steps_per_call || n > TickClock<T>::max_ticks - clock_.ticks) return Status::step_count_too_large;
     // |t0 + k dt| is largest at an end of [ticks, ticks + n], and the start is finite: check the end.
     if (!is_finite(clock_.t0 + static_cast<T>(clock_.ticks + n) * clock_.dt)) {
       faulted_ = true;
       return Status::non_finite_state;
     }
     const StateVector<T> x_start = x_;
-    const std::uint64_t ticks_start = clock_.ticks;
+    const std::uint32_t ticks_start = clock_.ticks;
     for (std::uint32_t i = 0; i < n; ++i) {
       StateVector<T> x_next;
       stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
@@ -105,7 +105,7 @@ template <typename T> class Simulator {
   Vec3<T> omega_BN_B() const noexcept { return x_.template tail<3>(); }    //!< [rad/s] absolute rate
   const StateVector<T>& state() const noexcept { return x_; }             //!< (q_OB, omega_BN_B)
   T time() const noexcept { return clock_.time(); }                       //!< [s] current time
-  std::uint64_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
+  std::uint32_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
   const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
 
   Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(q_OB()); }       //!< [-] v_O = C_OB v_B

@@ -1,7 +1,8 @@
 // attsim/sim/tick_clock.hpp — fixed-step time: an integer tick count, t = t0 + k·dt.
 //
 // Time is never accumulated by repeated addition, so it carries no drift however long the run;
-// the only rounding is that of one multiply-add per step.
+// the only rounding is that of one multiply-add per step. The count is 32 bits (13.6 years at 10 Hz):
+// its conversion is one instruction on a 32-bit FPU and needs no double-precision helper on any core.
 #pragma once
 
 #include <cstdint>
@@ -11,14 +12,11 @@ namespace attsim {
 template <typename T> struct TickClock {
   T t0 = T(0);              //!< [s] time at tick 0
   T dt = T(0);              //!< [s] step
-  std::uint64_t ticks = 0;  //!< [-] steps taken since t0
+  std::uint32_t ticks = 0;  //!< [-] steps taken since t0
 
-  /// [s] current time. Below 2^32 ticks the count is converted through 32 bits: the same value, but one
-  /// FPU instruction on a 32-bit core instead of a library call for the 64-bit conversion.
-  T time() const noexcept {
-    const T k = ticks <= 0xFFFFFFFFu ? static_cast<T>(static_cast<std::uint32_t>(ticks)) : static_cast<T>(ticks);
-    return t0 + k * dt;
-  }
+  static constexpr std::uint32_t max_ticks = 0xFFFFFFFFu;  //!< the last representable tick
+
+  T time() const noexcept { return t0 + static_cast<T>(ticks) * dt; }  //!< [s] current time
 };
 
 }  // namespace attsim
