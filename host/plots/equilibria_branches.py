@@ -3,22 +3,14 @@
 fixed m, from `attsim branches`. Solid: second variation not positive definite; dashed: positive definite
 (energy minimum, the branches paper 2 dashes). Red crosses: paper 2's printed conditions (27)/(30) hold but
 the second variation is not positive definite. Exit status 3 when matplotlib is missing."""
-import csv
-import os
 import sys
 from collections import defaultdict
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(3)
+from plotting import plt, read_rows, save_png  # exits with status 3 when matplotlib is missing
 
 
 def main(csv_path, png_path):
-    with open(csv_path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(csv_path)
     if not rows:
         sys.exit("equilibria_branches.py: empty table")
     m = float(rows[0]["m"])
@@ -58,9 +50,7 @@ def main(csv_path, png_path):
     ax.set_title(f"Equilibria of the axisymmetric satellite, m = {m:g} (attsim branches)")
     ax.legend(fontsize=8, loc="lower left")
     ax.grid(True, alpha=0.3)
-    tmp = png_path + ".partial.png"
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, png_path)
+    save_png(fig, png_path)
 
 
 if __name__ == "__main__":

@@ -2,18 +2,11 @@
 """equilibria_map.py CSV PNG — paper 2's Fig. 4 recomputed: the number of equilibria of the axisymmetric
 satellite over the (m, n) plane, as counted by `attsim map` (numeric finder), with the two astroids
 m^(2/3) + n^(2/3) = 1 and = 3^(2/3) drawn on top. Exit status 3 when matplotlib is missing."""
-import csv
-import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.colors import BoundaryNorm, ListedColormap
-    import numpy as np
-except ImportError:
-    sys.exit(3)
+from plotting import plt, read_rows, save_png  # exits with status 3 when matplotlib is missing
+from matplotlib.colors import BoundaryNorm, ListedColormap
+import numpy as np
 
 
 def astroid(a, samples=721):
@@ -23,8 +16,7 @@ def astroid(a, samples=721):
 
 
 def main(csv_path, png_path):
-    with open(csv_path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(csv_path)
     m = np.array([float(r["m"]) for r in rows])
     n = np.array([float(r["n"]) for r in rows])
     count = np.array([int(r["count"]) for r in rows])
@@ -56,9 +48,7 @@ def main(csv_path, png_path):
                  f"counted on {len(ms)} x {len(ns)} cells; astroids: paper 2, eqs. (17), (20)", fontsize=10)
     ax.legend(loc="upper right", fontsize=8)
     ax.set_aspect("equal")
-    tmp = png_path + ".partial.png"
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, png_path)
+    save_png(fig, png_path)
 
 
 if __name__ == "__main__":

@@ -1,21 +1,13 @@
 #!/usr/bin/python3
 """plot_compare.py CSV PNG — attitude error vs time of `attsim compare` (firmware double, float, and the
 reference self-check), log scale. Exit status 3 when matplotlib is missing, so the caller can say so."""
-import csv
-import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(3)
+from plotting import plt, read_rows, save_png  # exits with status 3 when matplotlib is missing
 
 
 def main(csv_path, png_path):
-    with open(csv_path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(csv_path)
     t = [float(r["t"]) for r in rows]
     fig, ax = plt.subplots(figsize=(9, 5))
     series = [("double_angle_error_rad", "firmware RK4, double"),
@@ -31,9 +23,7 @@ def main(csv_path, png_path):
     ax.set_title("attsim compare: firmware against the reference")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
-    tmp = png_path + ".partial.png"
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, png_path)
+    save_png(fig, png_path)
 
 
 if __name__ == "__main__":

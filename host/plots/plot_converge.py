@@ -1,21 +1,13 @@
 #!/usr/bin/python3
 """plot_converge.py CSV PNG — max attitude error vs dt of `attsim converge`, log-log, with a slope-4
 line through the first point. Exit status 3 when matplotlib is missing, so the caller can say so."""
-import csv
-import os
 import sys
 
-try:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError:
-    sys.exit(3)
+from plotting import plt, read_rows, save_png  # exits with status 3 when matplotlib is missing
 
 
 def main(csv_path, png_path):
-    with open(csv_path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = read_rows(csv_path)
     dt = [float(r["dt"]) for r in rows]
     err = [float(r["max_angle_error_rad"]) for r in rows]
     fig, ax = plt.subplots(figsize=(7, 5))
@@ -31,9 +23,7 @@ def main(csv_path, png_path):
     ax.set_title("attsim converge: error against step")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
-    tmp = png_path + ".partial.png"
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    os.replace(tmp, png_path)
+    save_png(fig, png_path)
 
 
 if __name__ == "__main__":
