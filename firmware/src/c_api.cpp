@@ -140,7 +140,7 @@ template <typename T> attsim_status step(typename Api<T>::Storage* storage, std:
 
 // Calls f(sim) on an initialised simulator after checking the output pointer.
 template <typename T, typename Out, typename F>
-attsim_status read(const typename Api<T>::Storage* storage, Out* out, F f) {
+attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
   attsim_status st;
   const Slot<T>* s = ready<const typename Api<T>::Storage, const Slot<T>>(storage, st);
   if (s == nullptr) return st;
@@ -155,6 +155,7 @@ extern "C" {
 const char* attsim_status_name(attsim_status s) { return attsim::status_name(static_cast<Status>(s)); }
 const char* attsim_status_message(attsim_status s) { return attsim::status_message(static_cast<Status>(s)); }
 
+// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
 #define ATTSIM_DEFINE_C_API(S, T)                                                                        \
   attsim_status attsim_params_default_##S(attsim_params_##S* p) { return params_default<T>(p); }        \
   attsim_status attsim_init_##S(attsim_sim_##S* sim, const attsim_params_##S* p) { return init<T>(sim, p); } \
@@ -204,5 +205,6 @@ const char* attsim_status_message(attsim_status s) { return attsim::status_messa
 
 ATTSIM_DEFINE_C_API(f, float)
 ATTSIM_DEFINE_C_API(d, double)
+// NOLINTEND(bugprone-macro-parentheses)
 
 }  // extern "C"

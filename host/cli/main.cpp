@@ -18,7 +18,10 @@ void add_map_command(CLI::App& app);         // host/equilibria/cli/map_command.
 void add_branches_command(CLI::App& app);    // host/equilibria/cli/branches_command.cpp
 }  // namespace attsim::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+/// Sets the verbs up and runs the one the command line names.
+int run(int argc, char** argv) {
   CLI::App app{"attsim — attitude simulation harness: firmware RK4 runs, reference comparisons, convergence"};
   app.require_subcommand(1);
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
@@ -40,4 +43,15 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // e.g. out of memory while the verbs are set up
+    std::fprintf(stderr, "attsim: unexpected error while setting up the command line\n");
+    return 1;
+  }
 }

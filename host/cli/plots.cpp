@@ -9,13 +9,11 @@
 
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
+#include <unistd.h>  // access, STDERR_FILENO, environ (glibc declares it for C++)
 
 #ifndef ATTSIM_PLOTS_DIR
 #error "ATTSIM_PLOTS_DIR must name host/plots (set by host/cli/CMakeLists.txt)"
 #endif
-
-extern char** environ;
 
 namespace attsim::cli {
 namespace {
@@ -38,6 +36,7 @@ bool draw_plot(const std::string& script, const std::string& csv, const std::str
   }
   std::vector<std::string> args = {python, path, csv, png};
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;

@@ -1,6 +1,7 @@
 // progress_bar.cpp — see progress_bar.hpp.
 #include "cli/progress_bar.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -18,7 +19,7 @@ void ProgressBar::update(std::uint64_t done, std::uint64_t total) {
   if (now - start_ < std::chrono::milliseconds(500) || now - last_ < std::chrono::milliseconds(100)) return;
   last_ = now;
   const double f = static_cast<double>(done) / static_cast<double>(total);
-  const int width = 40, filled = static_cast<int>(f * width + 0.5);
+  const int width = 40, filled = static_cast<int>(std::lround(f * width));
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(static_cast<std::size_t>(width), '.');
   std::fprintf(stderr, "\r%s [%s] %5.1f%%", label_.c_str(), bar.c_str(), 100.0 * f);

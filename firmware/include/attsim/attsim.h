@@ -49,7 +49,8 @@ const char* attsim_status_name(attsim_status s);
 /* One-line English description of a status. */
 const char* attsim_status_message(attsim_status s);
 
-/* Declares the parameter, storage and telemetry types and the functions of one scalar type. */
+/* Declares the parameter, storage and telemetry types and the functions of one scalar type.
+   NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression. */
 #define ATTSIM_DECLARE_C_API(S, T, STORAGE_WORDS)                                                      \
   typedef struct attsim_params_##S {                                                                  \
     T inertia[3];               /* [kg m^2] principal moments A, B, C */                              \
@@ -105,6 +106,7 @@ ATTSIM_DECLARE_C_API(f, float, 48)
 ATTSIM_DECLARE_C_API(d, double, 80)
 
 #undef ATTSIM_DECLARE_C_API
+/* NOLINTEND(bugprone-macro-parentheses) */
 
 #ifdef __cplusplus
 }

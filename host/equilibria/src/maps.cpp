@@ -144,6 +144,9 @@ std::vector<Bifurcation> bifurcations(const BranchOptions& o, const std::vector<
     b.n = 0.5 * (lo + hi);
     const auto a = case_counts(o.m, lo, o.finder), z = case_counts(o.m, hi, o.finder);
     const bool one = a.first != z.first, two = a.second != z.second;
+    // The bisection keeps a count change between lo and hi, so `two` holds in the second test whenever
+    // the first fails; it stays written out so the three cases read symmetrically.
+    // cppcheck-suppress knownConditionTrueFalse
     b.case_id = one && !two ? 1 : (two && !one ? 2 : 0);
     const bool inner_is_lo = std::fabs(lo) < std::fabs(hi);
     b.count_inner = inner_is_lo ? a.first + a.second : z.first + z.second;

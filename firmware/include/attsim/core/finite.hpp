@@ -16,6 +16,7 @@ template <typename T> inline bool is_finite(T x) noexcept { return std::isfinite
 /// of a classification and a branch per coefficient: this check runs on the state after every step.
 template <typename Derived> inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
   using Scalar = typename Derived::Scalar;
+  // NOLINTNEXTLINE(misc-redundant-expression): m − m is the finiteness test described above.
   const Scalar zero_if_finite = (m - m).sum();  // fixed size: unrolled by Eigen
   return zero_if_finite == Scalar(0);
 }

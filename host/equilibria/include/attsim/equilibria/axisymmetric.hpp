@@ -28,10 +28,10 @@ attsim::SimulatorParams<double> axisymmetric_satellite(double m, double n, doubl
 /// Paper 2's case of an equilibrium: 1 when |a21| ≤ tol, 2 when |a31| ≤ tol, 0 otherwise (or both).
 int axisymmetric_case(const Eigen::Matrix3d& C_OB, double tol = 1e-7);
 
-/// Paper 2's sufficient stability condition as printed: (27) for case 1, (30) for case 2, at a11, m, A − B.
-bool paper_sufficient_condition(int case_id, double a11, double m, double A_minus_B);
+/// Paper 2's sufficient stability condition as printed: (27) for case 1, (30) for case 2, at x = a11, m, A − B.
+bool paper_sufficient_condition(int case_id, double x, double m, double A_minus_B);
 
-/// The re-derived condition for a positive definite second variation (see the file comment).
-bool positive_definite_condition(int case_id, double a11, double m, double A_minus_B);
+/// The re-derived condition for a positive definite second variation (see the file comment), at x = a11.
+bool positive_definite_condition(int case_id, double x, double m, double A_minus_B);
 
 }  // namespace attsim::equilibria
