@@ -8,6 +8,7 @@ demo: host                        ## the main job: the firmware against the refe
 
 test: host                        ## everything CI checks
 	ctest --preset host -j $(JOBS)
+	$(MAKE) asan fuzz-short lint
 	$(MAKE) cross
 
 deps:
@@ -53,3 +54,31 @@ bench: deps
 	  -DATTSIM_BENCH_SCALAR=double
 	cmake --build build/bench-m7 -j $(JOBS)
 	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
+
+# Reliability (docs/reliability.md): the whole suite under ASan + UBSan, fuzzing, static analysis, soak.
+FUZZ_SECONDS ?= 300
+FUZZ_SHORT_SECONDS ?= 20
+SOAK_STEPS ?= 1e8
+.PHONY: asan fuzz fuzz-short lint soak
+asan: deps                        ## every test again under AddressSanitizer + UndefinedBehaviorSanitizer
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+fuzz-short: deps                  ## each fuzz target for FUZZ_SHORT_SECONDS, from its seeds (in make test)
+	cmake --preset fuzz -DATTSIM_FUZZ_SECONDS=$(FUZZ_SHORT_SECONDS)
+	cmake --build --preset fuzz -j $(JOBS)
+	ctest --preset fuzz -j $(JOBS)
+
+fuzz: deps                        ## each fuzz target for FUZZ_SECONDS, then the run's figures
+	cmake --preset fuzz -DATTSIM_FUZZ_SECONDS=$(FUZZ_SECONDS)
+	cmake --build --preset fuzz -j $(JOBS)
+	ctest --preset fuzz -j $(JOBS); status=$$?; tests/fuzz/fuzz-report build/fuzz; exit $$status
+
+lint: deps                        ## clang-tidy and cppcheck on firmware/ and host/, every finding an error
+	JOBS=$(JOBS) tests/lint/run-lint build/lint
+
+soak: deps                        ## the default satellite for SOAK_STEPS steps, float and double (not in make test)
+	cmake -S . -B build/soak -DCMAKE_BUILD_TYPE=Release -DATTSIM_BUILD_HOST=OFF
+	cmake --build build/soak -j $(JOBS) --target attsim_soak
+	./build/soak/tests/soak/attsim_soak --steps $(SOAK_STEPS)
