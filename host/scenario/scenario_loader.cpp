@@ -107,7 +107,11 @@ class TableReader {
     }
   }
 
-  std::string dotted(std::string_view k) const { return path_.empty() ? std::string(k) : path_ + "." + std::string(k); }
+  /// path.k; an empty key (TOML allows `"" = 1`) is written as "" so that the message still names one.
+  std::string dotted(std::string_view k) const {
+    const std::string key = k.empty() ? std::string("\"\"") : std::string(k);
+    return path_.empty() ? key : path_ + "." + key;
+  }
 
   bool has(const char* k) const { return t_.contains(k); }
 
