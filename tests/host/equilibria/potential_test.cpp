@@ -38,6 +38,15 @@ Matrix3d random_attitude(attsim::test::Random& rng) {
   return attsim::dcm_from_quaternion<double>(rng.unit_quaternion());
 }
 
+// p with the attitude C_OB = C and at rest in the orbital frame (omega_BN_B = ω0 Ŷ_B).
+attsim::SimulatorParams<double> at_rest_in_orbit_frame(const attsim::SimulatorParams<double>& p, const Matrix3d& C) {
+  attsim::SimulatorParams<double> q = p;
+  const attsim::Mat3<double> Cf = C;
+  q.q_OB = attsim::quaternion_from_dcm<double>(Cf);
+  q.omega_BN_B = p.orbit.rate() * Cf.row(1).transpose();
+  return q;
+}
+
 }  // namespace
 
 TEST_GROUP(Potential){};
@@ -48,12 +57,8 @@ TEST(Potential, EqualsTheFirmwareJacobiIntegralAtRestInTheOrbitalFrame) {
   attsim::test::Random rng(11);
   for (int k = 0; k < 300; ++k) {
     const Matrix3d C = random_attitude(rng);
-    attsim::SimulatorParams<double> q = p;
-    const attsim::Mat3<double> Cf = C;
-    q.q_OB = attsim::quaternion_from_dcm<double>(Cf);
-    q.omega_BN_B = p.orbit.rate() * Cf.row(1).transpose();
     attsim::Simulator<double> sim;
-    CHECK(sim.init(q) == attsim::Status::ok);
+    CHECK(sim.init(at_rest_in_orbit_frame(p, C)) == attsim::Status::ok);
     double E = 0.0;
     CHECK(sim.energy(E) == attsim::Status::ok);
     DOUBLES_EQUAL(0.0, (V.value(C) - E) / V.scale, 1e-12);
@@ -66,12 +71,8 @@ TEST(Potential, GradientIsMinusTheFirmwareNetTorqueAtRest) {
   attsim::test::Random rng(12);
   for (int k = 0; k < 300; ++k) {
     const Matrix3d C = random_attitude(rng);
-    attsim::SimulatorParams<double> q = p;
-    const attsim::Mat3<double> Cf = C;
-    q.q_OB = attsim::quaternion_from_dcm<double>(Cf);
-    q.omega_BN_B = p.orbit.rate() * Cf.row(1).transpose();
     attsim::Simulator<double> sim;
-    CHECK(sim.init(q) == attsim::Status::ok);
+    CHECK(sim.init(at_rest_in_orbit_frame(p, C)) == attsim::Status::ok);
     attsim::StateVector<double> dx;
     sim.dynamics()(sim.state(), dx, 0.0);
     const Vector3d net = p.inertia.cwiseProduct(attsim::Vec3<double>(dx.tail<3>()));  // J dω/dt
