@@ -153,7 +153,6 @@ attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f)
 extern "C" {
 
 const char* attsim_status_name(attsim_status s) { return attsim::status_name(static_cast<Status>(s)); }
-const char* attsim_status_message(attsim_status s) { return attsim::status_message(static_cast<Status>(s)); }
 
 // NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
 #define ATTSIM_DEFINE_C_API(S, T)                                                                        \

@@ -14,6 +14,7 @@
 #include "cli/json_writer.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
+#include "status_message.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -114,7 +115,7 @@ void run_compare(const CompareOptions& o) {
   // A double run that stops is a failure; a float run that stops is a result (its figures cover the
   // reports it reached, and its status says why it stopped).
   if (c.double_run.status != Status::ok) {
-    fail("compare", std::string("the firmware run in double stopped: ") + status_message(c.double_run.status) + " (" +
+    fail("compare", std::string("the firmware run in double stopped: ") + host::status_message(c.double_run.status) + " (" +
                         status_name(c.double_run.status) + ")");
   }
   std::string csv, png, note;
@@ -143,7 +144,7 @@ void run_compare(const CompareOptions& o) {
   if (o.plot && !plotted) std::fprintf(stderr, "attsim compare: %s\n", note.c_str());
   if (c.float_run.status != Status::ok) {
     std::fprintf(stderr, "attsim compare: the float run stopped after %zu of %zu reports: %s (%s)\n",
-                 c.float_run.angle_error_rad.size(), c.t.size(), status_message(c.float_run.status),
+                 c.float_run.angle_error_rad.size(), c.t.size(), host::status_message(c.float_run.status),
                  status_name(c.float_run.status));
   }
   if (!pass) {

@@ -13,6 +13,7 @@
 #include "cli/json_writer.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
+#include "status_message.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -46,7 +47,7 @@ void run_converge(const ConvergeOptions& o) {
   const Convergence c = converge_scenario(s, o.halvings, scalar, ro);
   if (c.status != Status::ok) {
     fail("converge", "the firmware run at dt = " + json_number(c.failed_dt) + " s stopped: " +
-                         status_message(c.status) + " (" + status_name(c.status) + ")");
+                         host::status_message(c.status) + " (" + status_name(c.status) + ")");
   }
   make_output_dir_or_fail("converge", o.out_dir);
   const std::string csv = o.out_dir + "/converge.csv", png = o.out_dir + "/converge.png";

@@ -14,6 +14,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/firmware_run.hpp"
 #include "cli/progress_bar.hpp"
+#include "status_message.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -54,7 +55,7 @@ template <typename T> void simulate(const host::Scenario& s, const SimulateOptio
   bar.finish();
   if (r.status != Status::ok) {
     fail("simulate", std::string("the firmware stopped at report ") + std::to_string(r.report) + ": " +
-                         status_message(r.status) + " (" + status_name(r.status) + "); no output written");
+                         host::status_message(r.status) + " (" + status_name(r.status) + "); no output written");
   }
   if (!o.output.empty() && !file.commit()) fail("simulate", file.error());
   if (o.output.empty()) std::fflush(stdout);

@@ -12,6 +12,7 @@ add_library(attsim_host_equilibria STATIC
 )
 add_library(attsim::host_equilibria ALIAS attsim_host_equilibria)
 target_include_directories(attsim_host_equilibria PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(attsim_host_equilibria PRIVATE ${PROJECT_SOURCE_DIR}/host/src)
 target_link_libraries(attsim_host_equilibria PUBLIC attsim::firmware)
 target_compile_options(attsim_host_equilibria PRIVATE ${ATTSIM_WARNINGS})
 

@@ -23,6 +23,7 @@
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
 #include "scenario/params_cast.hpp"
+#include "status_message.hpp"
 
 namespace attsim::host {
 namespace {

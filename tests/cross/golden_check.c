@@ -184,8 +184,6 @@ int main(void) {
     if (s != ATTSIM_OK) {
       put(&b, "C API error ");
       put(&b, attsim_status_name(s));
-      put(&b, ": ");
-      put(&b, attsim_status_message(s));
       put(&b, "  FAIL");
       flush(&b);
       ++failures;

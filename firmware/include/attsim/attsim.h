@@ -41,13 +41,14 @@ typedef enum attsim_status {
   ATTSIM_NOT_INITIALISED,
   ATTSIM_SIMULATOR_FAULTED,
   ATTSIM_STEP_COUNT_TOO_LARGE,
-  ATTSIM_ENERGY_UNDEFINED
+  ATTSIM_ENERGY_UNDEFINED,
+  /* Not a status: a negative 32-bit enumerator gives the enum the range of int, so that any int a
+     caller passes is a value of the type (attsim_status_name answers "unknown"). */
+  ATTSIM_STATUS_INT_RANGE_ = -0x7FFFFFFF - 1
 } attsim_status;
 
-/* Lower-case name of a status ("non_positive_inertia"); "unknown" for values outside the enum. */
+/* Lower-case name of a status ("non_positive_inertia"); "unknown" for any other value. */
 const char* attsim_status_name(attsim_status s);
-/* One-line English description of a status. */
-const char* attsim_status_message(attsim_status s);
 
 /* Declares the parameter, storage and telemetry types and the functions of one scalar type.
    NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression. */

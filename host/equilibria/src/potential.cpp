@@ -7,6 +7,7 @@
 #include "attsim/core/status.hpp"
 #include "attsim/equilibria/error.hpp"
 #include "attsim/equilibria/so3.hpp"
+#include "status_message.hpp"
 
 namespace attsim::equilibria {
 
@@ -47,7 +48,7 @@ OrbitalPotential make_potential(const attsim::SimulatorParams<double>& p) {
   const attsim::Status s = attsim::validate(p);
   if (s != attsim::Status::ok)
     throw EquilibriaError(std::string("invalid parameters: ") + attsim::status_name(s) + " (" +
-                          attsim::status_message(s) + ")");
+                          attsim::host::status_message(s) + ")");
   const bool magnetic = p.magnet.enabled || p.shell.enabled;
   const attsim::DipoleField<double> field(p.field, p.orbit.radius, p.orbit.inclination);
   if (magnetic && !field.constant_in_orbit_frame())

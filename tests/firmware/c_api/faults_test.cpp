@@ -275,12 +275,13 @@ TEST_GROUP(CApiFaults){};
 TEST(CApiFaults, EveryMisuseReturnsItsCodeAndChangesNothingFloat) { run_table<CApi<float>>(); }
 TEST(CApiFaults, EveryMisuseReturnsItsCodeAndChangesNothingDouble) { run_table<CApi<double>>(); }
 
-// Only values inside the enum's range of representable values (0..31 here) may be formed in C++;
-// anything else is undefined behaviour on the caller's side, and UBSan reports it.
-TEST(CApiFaults, StatusNamesOfCodesBeyondTheLastAreUnknown) {
+// The enum has the range of int (ATTSIM_STATUS_INT_RANGE_), so every int is a value a C caller may pass;
+// the asan preset's UBSan enum check would report any that were not.
+TEST(CApiFaults, StatusNamesOfAnyOtherIntAreUnknown) {
   STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(ATTSIM_ENERGY_UNDEFINED + 1)));
-  STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(31)));
-  STRCMP_EQUAL("unknown status code", attsim_status_message(static_cast<attsim_status>(ATTSIM_ENERGY_UNDEFINED + 1)));
+  STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(-1)));
+  STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(1000)));
+  STRCMP_EQUAL("unknown", attsim_status_name(ATTSIM_STATUS_INT_RANGE_));
 }
 
 // The faults below were found by tests/fuzz/c_api_fuzzer.cpp (docs/reliability.md, findings fixed).

@@ -1,4 +1,4 @@
-// status_test.cpp — every status has a distinct name and a message.
+// status_test.cpp — every status has a distinct name.
 #include <cstring>
 
 #include "attsim/core/status.hpp"
@@ -13,7 +13,6 @@ TEST(Status, EveryCodeHasADistinctNonEmptyName) {
     const char* a = attsim::status_name(static_cast<attsim::Status>(i));
     CHECK(std::strlen(a) > 0);
     CHECK(std::strcmp("unknown", a) != 0);
-    CHECK(std::strlen(attsim::status_message(static_cast<attsim::Status>(i))) > 0);
     for (int j = 0; j < i; ++j) CHECK(std::strcmp(attsim::status_name(static_cast<attsim::Status>(j)), a) != 0);
   }
 }

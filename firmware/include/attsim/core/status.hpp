@@ -33,7 +33,4 @@ inline constexpr int status_count = static_cast<int>(Status::energy_undefined) +
 /// A stable, lower-case identifier for each status, e.g. "non_positive_inertia"; "unknown" otherwise.
 const char* status_name(Status s) noexcept;
 
-/// A one-line English description of each status.
-const char* status_message(Status s) noexcept;
-
 }  // namespace attsim
