@@ -51,13 +51,12 @@ template <typename T> class Simulator {
   Status init(const SimulatorParams<T>& p) noexcept {
     const Status s = validate(p);
     if (s != Status::ok) return s;
-    Dynamics d;
-    d.set_orbit(p.inertia, p.orbit, p.field);
-    d.torques.models = std::make_tuple(p.gravity_gradient, p.magnet, p.shell, p.aero);
+    // p is valid: from here on nothing can fail, so the members are written in place.
+    sys_.set_orbit(p.inertia, p.orbit, p.field);
+    sys_.torques.models = std::make_tuple(p.gravity_gradient, p.magnet, p.shell, p.aero);
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
     x_.template head<4>() = q_scaled / q_scaled.norm();
     x_.template tail<3>() = p.omega_BN_B;
-    sys_ = d;
     clock_.t0 = p.t0;
     clock_.dt = p.dt;
     clock_.ticks = 0;
@@ -130,7 +129,8 @@ template <typename T> class Simulator {
     const TorqueContext<T> c = sys_.context(x_, time());
     Vec3<T> each[StandardTorques<T>::size];
     sys_.torques.contributions(c, each);
-    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], sys_.torques.total(c)};
+    // A disabled model contributes an exact zero, so this is the sum the right-hand side forms.
+    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], ((each[0] + each[1]) + each[2]) + each[3]};
   }
 
  private:
