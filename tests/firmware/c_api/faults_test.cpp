@@ -158,11 +158,12 @@ template <typename Api> void run_table() {
   LONGS_EQUAL(ATTSIM_OK, Api::step(&world.faulted, 1));
 }
 
-/// |p(iφ)| for RK4's stability polynomial p(z) = 1 + z + z²/2 + z³/6 + z⁴/24, in long double.
+/// |p(iφ)| for RK4's stability polynomial p(z) = 1 + z + z²/2 + z³/6 + z⁴/24, in long double (which is
+/// double on armhf: hypot keeps |p| finite where re² would overflow).
 long double rk4_gain(long double phi) {
   const long double re = 1 - phi * phi / 2 + phi * phi * phi * phi / 24;
   const long double im = phi - phi * phi * phi / 6;
-  return std::sqrt(re * re + im * im);
+  return std::hypot(re, im);
 }
 
 /// A torque-free symmetric top spinning about its axis at rate w [rad/s]: ω stays constant, and one RK4
