@@ -29,12 +29,12 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_BAREMETAL ON)
   set(ATTSIM_CROSS_QEMU_MACHINE mps2-an386)
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
-  # Goals met (enforced): state, call-graph stack. Not met, held by regression guards: text (12 KiB), the
-  # painted stack (1 KiB; libm's sinf/cosf frames come on top of the firmware's).
+  # Every goal is met and enforced: text, state, the step's call-graph stack and the painted stack (which
+  # includes libm's sinf/cosf frames on an inclined orbit).
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
-  set(ATTSIM_CROSS_BUDGET_float "text=12288;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=8192;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
-  set(ATTSIM_CROSS_PAINTED_LIMIT 1024)
+  set(ATTSIM_CROSS_PAINTED_LIMIT 512)
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)
