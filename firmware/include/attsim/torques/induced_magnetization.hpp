@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "attsim/core/finite.hpp"
+#include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 
@@ -19,7 +20,7 @@ template <typename T> struct InducedMagnetization {
   bool enabled = false;             //!< include this torque
   Mat3<T> K = Mat3<T>::Zero();      //!< [A m^2 / T] susceptibility tensor, body axes, symmetric
 
-  Vec3<T> torque(const TorqueContext<T>& c) const noexcept {
+  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c) const noexcept {
     const Vec3<T> m = K * c.B_B;
     return m.cross(c.B_B);
   }
