@@ -30,22 +30,23 @@ template <typename T> inline Vec4<T> quaternion_conjugate(const Vec4<T>& q) noex
 /// so RK4 stage quaternions, which are not exactly unit, still give an orthogonal matrix to O(|q|²-1)).
 template <typename T> inline Mat3<T> dcm_from_quaternion(const Vec4<T>& q) noexcept {
   const T w = q(0), x = q(1), y = q(2), z = q(3);
-  const T s = T(2) / (w * w + x * x + y * y + z * z);
-  // The nine distinct products, each scaled by s once: 16 multiplications, 15 additions, 1 division.
-  const T sx = s * x, sy = s * y, sz = s * z;
-  const T xx = sx * x, yy = sy * y, zz = sz * z;
-  const T xy = sx * y, xz = sx * z, yz = sy * z;
-  const T wx = sx * w, wy = sy * w, wz = sz * w;
+  // The ten products do not wait for the division, which then scales each entry once: the division,
+  // the slowest operation on the path of every RK stage, runs while the entries are formed.
+  // 19 multiplications, 15 additions, 1 division.
+  const T ww = w * w, xx = x * x, yy = y * y, zz = z * z;
+  const T xy = x * y, xz = x * z, yz = y * z;
+  const T wx = w * x, wy = w * y, wz = w * z;
+  const T s = T(2) / ((ww + xx) + (yy + zz));
   Mat3<T> c;
-  c(0, 0) = T(1) - (yy + zz);
-  c(0, 1) = xy - wz;
-  c(0, 2) = xz + wy;
-  c(1, 0) = xy + wz;
-  c(1, 1) = T(1) - (xx + zz);
-  c(1, 2) = yz - wx;
-  c(2, 0) = xz - wy;
-  c(2, 1) = yz + wx;
-  c(2, 2) = T(1) - (xx + yy);
+  c(0, 0) = T(1) - s * (yy + zz);
+  c(0, 1) = s * (xy - wz);
+  c(0, 2) = s * (xz + wy);
+  c(1, 0) = s * (xy + wz);
+  c(1, 1) = T(1) - s * (xx + zz);
+  c(1, 2) = s * (yz - wx);
+  c(2, 0) = s * (xz - wy);
+  c(2, 1) = s * (yz + wx);
+  c(2, 2) = T(1) - s * (xx + yy);
   return c;
 }
 
