@@ -8,7 +8,7 @@
 // Cost (docs/performance.md): one direction-cosine matrix per evaluation, shared by the kinematics,
 // the field and every torque through the TorqueContext; the field is rotated into body axes only when
 // a magnetic torque is on, and with a field constant in O (equatorial orbit) that is three products;
-// Euler's equations divide by the moments (exactly rounded each time; see the note at the division).
+// Euler's equations multiply by the reciprocal moments, rounded once at set-up (see the note there).
 #pragma once
 
 #include "attsim/core/inline.hpp"
@@ -21,15 +21,17 @@
 namespace attsim {
 
 template <typename T, typename TorqueSetT> struct AttitudeDynamics {
-  Vec3<T> inertia = Vec3<T>::Ones();  //!< [kg m^2] principal moments (A, B, C); set through set_orbit
-  T omega0 = T(0);                    //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
-  T arg_latitude0 = T(0);             //!< [rad] argument of latitude u at t = 0
-  DipoleField<T> field;               //!< geomagnetic dipole on this orbit
-  TorqueSetT torques;                 //!< the torque models
+  Vec3<T> inertia = Vec3<T>::Ones();      //!< [kg m^2] principal moments (A, B, C); set through set_orbit
+  Vec3<T> inv_inertia = Vec3<T>::Ones();  //!< [1/(kg m^2)] (1/A, 1/B, 1/C), rounded once by set_orbit
+  T omega0 = T(0);                        //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
+  T arg_latitude0 = T(0);                 //!< [rad] argument of latitude u at t = 0
+  DipoleField<T> field;                   //!< geomagnetic dipole on this orbit
+  TorqueSetT torques;                     //!< the torque models
 
   /// Sets inertia, orbit and field from their parameters (torques are set separately).
   void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const DipoleFieldParams<T>& field_params) noexcept {
     inertia = J;
+    inv_inertia = J.cwiseInverse();
     omega0 = orbit.rate();
     arg_latitude0 = orbit.arg_latitude0;
     field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
@@ -85,11 +87,12 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     // ω̇ = J⁻¹ (M − ω × J ω).
     const Vec3<T> M = torques.total(c);
     const T Jw0 = inertia(0) * w0, Jw1 = inertia(1) * w1, Jw2 = inertia(2) * w2;
-    // Divided, not multiplied by a stored 1/J: a rounded reciprocal biases every step the same way (a
-    // relative error of up to half an ulp in each moment), where a division rounds each result once.
-    dxdt(4) = (M(0) - (w1 * Jw2 - w2 * Jw1)) / inertia(0);
-    dxdt(5) = (M(1) - (w2 * Jw0 - w0 * Jw2)) / inertia(1);
-    dxdt(6) = (M(2) - (w0 * Jw1 - w1 * Jw0)) / inertia(2);
+    // Multiplied by the stored 1/J rather than divided: a division is the slowest operation on the path
+    // of every stage. The rounded reciprocal makes this the body whose moments are within half an ulp of
+    // (A, B, C) (6e-8 relative in float), far below what any inertia is known to (docs/performance.md).
+    dxdt(4) = (M(0) - (w1 * Jw2 - w2 * Jw1)) * inv_inertia(0);
+    dxdt(5) = (M(1) - (w2 * Jw0 - w0 * Jw2)) * inv_inertia(1);
+    dxdt(6) = (M(2) - (w0 * Jw1 - w1 * Jw0)) * inv_inertia(2);
   }
 };
 
