@@ -2,7 +2,8 @@
 //
 // Instantiating the firmware with Counted instead of float/double counts exactly the arithmetic its
 // templates do: every +, −, ×, ÷ (compound forms and negation included), sqrt, sin, cos, as executed,
-// into the global tally `counted_ops`. Comparisons, copies and conversions from literals are free.
+// into the global tally `counted_ops`. Comparisons, copies, fabs, floor and conversions from literals
+// are free.
 // For the flop count of docs/performance.md (attsim_bench_flops); host only.
 //
 // The firmware calls std::sqrt, std::sin, ... by their qualified names, so the overloads for Counted
@@ -67,6 +68,7 @@ inline Counted sin(Counted a) { ++counted_ops.trig; return Counted(std::sin(a.v)
 inline Counted cos(Counted a) { ++counted_ops.trig; return Counted(std::cos(a.v)); }
 inline Counted atan2(Counted a, Counted b) { ++counted_ops.trig; return Counted(std::atan2(a.v, b.v)); }
 inline Counted fabs(Counted a) { return Counted(std::fabs(a.v)); }
+inline Counted floor(Counted a) { return Counted(std::floor(a.v)); }  // rounding, not a flop
 inline Counted abs(Counted a) { return Counted(std::fabs(a.v)); }
 inline bool isfinite(Counted a) { return std::isfinite(a.v); }
 inline bool isnan(Counted a) { return std::isnan(a.v); }
@@ -81,6 +83,7 @@ using attsim::host::bench::sin;
 using attsim::host::bench::cos;
 using attsim::host::bench::atan2;
 using attsim::host::bench::fabs;
+using attsim::host::bench::floor;
 using attsim::host::bench::abs;
 using attsim::host::bench::isfinite;
 using attsim::host::bench::isnan;
