@@ -10,6 +10,7 @@ test: host                        ## everything CI checks
 	ctest --preset host -j $(JOBS)
 	$(MAKE) asan fuzz-short lint
 	$(MAKE) cross
+	$(MAKE) bench-check
 
 deps:
 	./.ci/install-deps
@@ -40,9 +41,18 @@ cross: deps
 
 # Performance (docs/performance.md; not part of make test): host benchmarks (attsim, Boost.Odeint, plain),
 # the flop count, instructions per step on Cortex-M4F/M7 under qemu, the work-precision table; writes
-# out/bench.json and prints the tables.
-.PHONY: bench
-bench: deps
+# out/bench.json and prints the tables. `make bench-check` (in make test) builds the same programs and
+# runs what has a pass/fail answer without timing anything: the three implementations must agree, and
+# the flop counter must run.
+.PHONY: bench bench-build bench-check
+bench: bench-build
+	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
+
+bench-check: bench-build
+	./build/bench/host/bench/attsim_bench_step --benchmark_filter='^$$'
+	./build/bench/host/bench/attsim_bench_flops > /dev/null
+
+bench-build: deps
 	./.ci/install-deps bench
 	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
 	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
@@ -53,7 +63,6 @@ bench: deps
 	cmake -S host/bench/target -B build/bench-m7 --toolchain $(CURDIR)/toolchains/cortex-m7.cmake \
 	  -DATTSIM_BENCH_SCALAR=double
 	cmake --build build/bench-m7 -j $(JOBS)
-	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
 
 # Reliability (docs/reliability.md): the whole suite under ASan + UBSan, fuzzing, static analysis, soak.
 FUZZ_SECONDS ?= 300
