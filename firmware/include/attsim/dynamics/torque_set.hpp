@@ -10,6 +10,7 @@
 #include <tuple>
 #include <utility>
 
+#include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 
@@ -20,12 +21,18 @@ template <typename T, typename... Torques> struct TorqueSet {
 
   std::tuple<Torques...> models;  //!< the models, each with its own parameters and `enabled` flag
 
-  /// Sum of the enabled torques [N m].
-  Vec3<T> total(const TorqueContext<T>& c) const noexcept {
-    Vec3<T> sum = Vec3<T>::Zero();
-    std::apply([&](const auto&... m) { ((m.enabled ? static_cast<void>(sum += m.torque(c)) : void()), ...); },
-               models);
-    return sum;
+  /// Sum of the enabled torques [N m], in tuple order. Always inlined into the right-hand side (its one
+  /// caller) and accumulated in three scalars: a Vec3 accumulator was kept in memory and re-read with
+  /// partial vector loads, a store-to-load round trip on the path of every RK stage.
+  ATTSIM_ALWAYS_INLINE Vec3<T> total(const TorqueContext<T>& c) const noexcept {
+    T s0 = T(0), s1 = T(0), s2 = T(0);
+    const auto add = [&](const Vec3<T>& v) {
+      s0 += v(0);
+      s1 += v(1);
+      s2 += v(2);
+    };
+    std::apply([&](const auto&... m) { ((m.enabled ? add(m.torque(c)) : void()), ...); }, models);
+    return Vec3<T>(s0, s1, s2);
   }
 
   /// Each model's torque [N m] in tuple order; zero for a disabled model.
