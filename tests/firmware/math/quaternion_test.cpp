@@ -1,4 +1,7 @@
-// quaternion_test.cpp — Hamilton product, rotation convention and DCM round trips.
+// quaternion_test.cpp — Hamilton product, rotation convention, DCM round trips and 1/|q|.
+#include <cmath>
+#include <limits>
+
 #include "attsim/math/quaternion.hpp"
 #include "support/random_attitude.hpp"
 
@@ -68,4 +71,31 @@ TEST(Quaternion, FloatDcmMatchesDouble) {
     const Mat3<float> got = attsim::dcm_from_quaternion<float>(qf);
     DOUBLES_EQUAL(0.0, (got.cast<double>() - expected).norm(), 1e-6);
   }
+}
+
+namespace {
+/// Largest |inverse_norm(n2) − 1/sqrt(n2)| / (1/sqrt(n2)) over n2 = 1 + k·step, k = −n … n, in units of
+/// T's epsilon; the exact value in long double.
+template <typename T> double worst_inverse_norm_error(T step, int n) {
+  double worst = 0;
+  for (int k = -n; k <= n; ++k) {
+    const T n2 = T(1) + static_cast<T>(k) * step;
+    const long double exact = 1.0L / std::sqrt(static_cast<long double>(n2));
+    const long double err = std::fabs(static_cast<long double>(attsim::inverse_norm(n2)) - exact) / exact;
+    worst = std::fmax(worst, static_cast<double>(err / std::numeric_limits<T>::epsilon()));
+  }
+  return worst;
+}
+}  // namespace
+
+TEST(Quaternion, InverseNormIsWithinAnUlpOnBothSidesOfTheSeriesLimit) {
+  // The series covers |n2 − 1| ≤ 1024 ε; 2048 ε on either side reaches into the square-root branch.
+  CHECK(worst_inverse_norm_error<double>(std::numeric_limits<double>::epsilon(), 2048) <= 1.0);
+  CHECK(worst_inverse_norm_error<float>(std::numeric_limits<float>::epsilon(), 2048) <= 1.0);
+  CHECK(worst_inverse_norm_error<double>(1e-3, 900) <= 1.0);  // far from 1: 1/sqrt
+}
+
+TEST(Quaternion, InverseNormOfZeroOrNanIsNotFinite) {
+  CHECK(!std::isfinite(attsim::inverse_norm(0.0)));
+  CHECK(std::isnan(attsim::inverse_norm(std::numeric_limits<double>::quiet_NaN())));
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "attsim/core/types.hpp"
 
@@ -24,6 +25,15 @@ template <typename T> inline Vec4<T> quaternion_multiply(const Vec4<T>& p, const
 /// Conjugate q* = (w, -x, -y, -z).
 template <typename T> inline Vec4<T> quaternion_conjugate(const Vec4<T>& q) noexcept {
   return Vec4<T>(q(0), -q(1), -q(2), -q(3));
+}
+
+/// 1/|q| from n2 = |q|² > 0. Near 1, where a renormalised state always is after one RK4 step, it is the
+/// first-order series (3 − n2)/2, whose error 3(n2 − 1)²/8 is below a quarter of an ulp of 1 for
+/// |n2 − 1| ≤ 1024 ε (ε of the scalar type; float and double alike); elsewhere 1/sqrt(n2).
+template <typename T> inline T inverse_norm(T n2) noexcept {
+  constexpr double near_one = 1024.0 * static_cast<double>(std::numeric_limits<T>::epsilon());
+  if (std::fabs(n2 - T(1)) <= T(near_one)) return T(1.5) - T(0.5) * n2;
+  return T(1) / std::sqrt(n2);
 }
 
 /// Direction cosine matrix of a quaternion of any non-zero norm (the homogeneous form divides by |q|²,

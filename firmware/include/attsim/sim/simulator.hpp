@@ -82,7 +82,7 @@ template <typename T> class Simulator {
       stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
       Vec4<T> q = x_next.template head<4>();
       const T q_norm2 = q.squaredNorm();  // outside the normal range, q / |q| is zero or inaccurate
-      q /= std::sqrt(q_norm2);
+      q *= inverse_norm(q_norm2);
       x_next.template head<4>() = q;
       if (!all_finite(x_next) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
