@@ -82,7 +82,8 @@ template <typename T> double worst_inverse_norm_error(T step, int n) {
     const T n2 = T(1) + static_cast<T>(k) * step;
     const long double exact = 1.0L / std::sqrt(static_cast<long double>(n2));
     const long double err = std::fabs(static_cast<long double>(attsim::inverse_norm(n2)) - exact) / exact;
-    worst = std::fmax(worst, static_cast<double>(err / std::numeric_limits<T>::epsilon()));
+    const auto eps = static_cast<long double>(std::numeric_limits<T>::epsilon());
+    worst = std::fmax(worst, static_cast<double>(err / eps));
   }
   return worst;
 }
