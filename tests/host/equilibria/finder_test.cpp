@@ -8,6 +8,7 @@
 
 #include "attsim/equilibria/finder.hpp"
 #include "attsim/equilibria/so3.hpp"
+#include "bodies.hpp"
 #include "default_satellite.hpp"
 #include "firmware_check.hpp"
 #include "support/random_attitude.hpp"
@@ -20,13 +21,6 @@ using attsim::equilibria::FinderOptions;
 using Eigen::Matrix3d;
 
 namespace {
-
-attsim::SimulatorParams<double> gravity_gradient_only(double A, double B, double C) {
-  attsim::SimulatorParams<double> p;
-  p.inertia = attsim::Vec3<double>(A, B, C);
-  p.orbit.radius = 6378137.0 + 500e3;
-  return p;
-}
 
 // Every found equilibrium is a fixed point of attsim::Simulator<double>::dynamics().
 void check_firmware_fixed_points(const attsim::SimulatorParams<double>& p, const EquilibriumSet& s) {
@@ -56,7 +50,7 @@ TEST(Finder, GravityGradientOnATriaxialBodyHas24EquilibriaOf4AreEnergyMinima) {
   // A > B > C and the other orders: the closed form is the same (each orbital axis along a principal axis).
   const double moments[][3] = {{0.03, 0.025, 0.006}, {0.006, 0.03, 0.025}, {0.02, 0.011, 0.028}};
   for (const auto& J : moments) {
-    const attsim::SimulatorParams<double> p = gravity_gradient_only(J[0], J[1], J[2]);
+    const attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(J[0], J[1], J[2]);
     const EquilibriumSet s = find_equilibria(p);
     LONGS_EQUAL(24, s.equilibria.size());
     CHECK(s.degenerate.empty());
@@ -97,7 +91,7 @@ TEST(Finder, EveryEquilibriumIsAFixedPointOfTheFirmwareDerivative) {
   // random triaxial bodies with every torque on.
   std::vector<attsim::SimulatorParams<double>> cases;
   cases.push_back(attsim::host::default_satellite<double>());
-  attsim::SimulatorParams<double> inclined = gravity_gradient_only(0.031, 0.022, 0.012);
+  attsim::SimulatorParams<double> inclined = attsim::test::gravity_gradient_body(0.031, 0.022, 0.012);
   inclined.orbit.inclination = 97.4 * M_PI / 180.0;
   inclined.aero.enabled = true;
   inclined.aero.force = 2e-6;
@@ -123,7 +117,7 @@ TEST(Finder, EveryEquilibriumIsAFixedPointOfTheFirmwareDerivative) {
 TEST(Finder, GravityGradientWithDragHasBetween8And24EquilibriaAndMoreStartsFindNoMore) {
   attsim::test::Random rng(22);
   for (int k = 0; k < 12; ++k) {
-    attsim::SimulatorParams<double> p = gravity_gradient_only(rng.uniform(0.02, 0.04), rng.uniform(0.02, 0.04),
+    attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(rng.uniform(0.02, 0.04), rng.uniform(0.02, 0.04),
                                                               rng.uniform(0.015, 0.03));
     p.aero.enabled = true;
     p.aero.force = 1e-6;
@@ -146,7 +140,7 @@ TEST(Finder, GravityGradientWithDragHasBetween8And24EquilibriaAndMoreStartsFindN
 TEST(Finder, AxisymmetricBodyUnderGravityGradientHasSixCirclesOfEquilibriaReportedAsDegenerate) {
   // B = C: V is invariant under rotation about body x, so every critical point lies on a circle: the
   // symmetry axis along ±X, ±Y or ±Z. None is counted.
-  const attsim::SimulatorParams<double> p = gravity_gradient_only(0.02, 0.03, 0.03);
+  const attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(0.02, 0.03, 0.03);
   const EquilibriumSet s = find_equilibria(p);
   LONGS_EQUAL(0, s.equilibria.size());
   LONGS_EQUAL(6, s.degenerate.size());
@@ -163,7 +157,7 @@ TEST(Finder, AxisymmetricBodyUnderGravityGradientHasSixCirclesOfEquilibriaReport
 }
 
 TEST(Finder, SphericalBodyWithoutOtherTorquesIsOneThreeDimensionalFamily) {
-  const EquilibriumSet s = find_equilibria(gravity_gradient_only(0.02, 0.02, 0.02));
+  const EquilibriumSet s = find_equilibria(attsim::test::gravity_gradient_body(0.02, 0.02, 0.02));
   LONGS_EQUAL(0, s.equilibria.size());
   LONGS_EQUAL(1, s.degenerate.size());
   LONGS_EQUAL(3, s.degenerate[0].dimension);
@@ -173,7 +167,7 @@ TEST(Finder, StartCountAndToleranceAreHonoured) {
   FinderOptions o;
   o.starts = 64;
   o.max_starts = 64;
-  const EquilibriumSet s = find_equilibria(gravity_gradient_only(0.03, 0.025, 0.006), o);
+  const EquilibriumSet s = find_equilibria(attsim::test::gravity_gradient_body(0.03, 0.025, 0.006), o);
   LONGS_EQUAL(64, s.starts);
   CHECK(s.converged <= s.starts);
 }

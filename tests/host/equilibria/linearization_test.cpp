@@ -14,6 +14,7 @@
 #include "attsim/equilibria/linearization.hpp"
 #include "attsim/math/quaternion.hpp"
 #include "attsim/sim/simulator.hpp"
+#include "bodies.hpp"
 #include "default_satellite.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -26,13 +27,6 @@ using Eigen::Vector3d;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 namespace {
-
-attsim::SimulatorParams<double> gg_body(double A, double B, double C) {
-  attsim::SimulatorParams<double> p;
-  p.inertia = attsim::Vec3<double>(A, B, C);
-  p.orbit.radius = 6378137.0 + 500e3;
-  return p;
-}
 
 // d(φ, ω_rel)/dt by central differences of attsim::Simulator<double>::dynamics() about C0 at rest in O.
 Matrix6d firmware_jacobian(const attsim::SimulatorParams<double>& p, const Matrix3d& C0) {
@@ -129,7 +123,7 @@ TEST(Linearisation, GravityGradientMinimumHasTheClosedFormPitchAndRollYawFrequen
   // ω_p² = 3 ω0² (J1 − J3)/J2. Roll–yaw: s⁴ + s² ω0² (1 + 3 kR + kR kY) + 4 ω0⁴ kR kY = 0 with
   // kR = (J2 − J3)/J1, kY = (J2 − J1)/J3 (the classical gravity-gradient result).
   const double A = 0.03, B = 0.025, C = 0.006;
-  const attsim::SimulatorParams<double> p = gg_body(A, B, C);
+  const attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(A, B, C);
   const double w0 = p.orbit.rate();
   const EquilibriumSet s = find_equilibria(p);
   int minima = 0;
@@ -155,7 +149,7 @@ TEST(Linearisation, GyroscopicStabilisationInTheDeBraDelpRegion) {
   // J1 = 1 (along track) > J3 = 0.9 (radial) > J2 = 0.85 (normal): kR = −0.05, kY = −1/6; the roll–yaw
   // quartic has 1 + 3kR + kR kY = 0.858 > 4 sqrt(kR kY) = 0.365, so all roots are imaginary although
   // the potential has two negative directions (index 2): stable only through the gyroscopic terms.
-  const attsim::SimulatorParams<double> p = gg_body(1.0, 0.85, 0.9);
+  const attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(1.0, 0.85, 0.9);
   const EquilibriumSet s = find_equilibria(p);
   bool seen = false;
   for (const auto& e : s.equilibria) {
@@ -170,8 +164,8 @@ TEST(Linearisation, GyroscopicStabilisationInTheDeBraDelpRegion) {
 
 TEST(Linearisation, OddMorseIndexIsAlwaysUnstableAndAnEnergyMinimumAlwaysStable) {
   // det A = det(J⁻¹ H) < 0 for an odd index forces a positive real eigenvalue (Kelvin–Tait–Chetaev).
-  std::vector<attsim::SimulatorParams<double>> cases{attsim::host::default_satellite<double>(), gg_body(0.03, 0.025, 0.006),
-                                                     gg_body(1.0, 0.85, 0.9)};
+  std::vector<attsim::SimulatorParams<double>> cases{attsim::host::default_satellite<double>(), attsim::test::gravity_gradient_body(0.03, 0.025, 0.006),
+                                                     attsim::test::gravity_gradient_body(1.0, 0.85, 0.9)};
   cases[1].aero.enabled = true;
   cases[1].aero.force = 1e-6;
   cases[1].aero.r_cp_B = attsim::Vec3<double>(0.01, 0.01, 0.02);
