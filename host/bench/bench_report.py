@@ -56,18 +56,25 @@ def machine():
             "load_average_1min_at_start": round(load[0], 2)}
 
 
+def run_json(make_cmd):
+    """Runs make_cmd(path) with a temporary JSON output path; returns (CompletedProcess, the JSON written)."""
+    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
+        path = tmp.name
+    try:
+        p = run(make_cmd(path))
+        with open(path) as f:
+            return p, json.load(f)
+    finally:
+        os.unlink(path)
+
+
 def host_benchmarks(exe, repetitions, min_time):
     """Per benchmark name: median, min, max, stddev of the CPU time per iteration [ns]; and the probe."""
-    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
-        out = tmp.name
-    p = run([exe, f"--benchmark_repetitions={repetitions}", f"--benchmark_min_time={min_time}",
-             "--benchmark_display_aggregates_only=true", "--benchmark_enable_random_interleaving=true",
-             f"--benchmark_out={out}",
-             "--benchmark_out_format=json"])
+    p, data = run_json(lambda out: [exe, f"--benchmark_repetitions={repetitions}",
+                                    f"--benchmark_min_time={min_time}", "--benchmark_display_aggregates_only=true",
+                                    "--benchmark_enable_random_interleaving=true", f"--benchmark_out={out}",
+                                    "--benchmark_out_format=json"])
     agreement = [l for l in p.stdout.splitlines() if l.startswith("agreement")]
-    with open(out) as f:
-        data = json.load(f)
-    os.unlink(out)
     times, rates = {}, {}
     for b in data["benchmarks"]:
         if b.get("run_type") != "iteration":
@@ -155,12 +162,7 @@ def main():
     result["host_ratios"] = ratios
 
     flops_exe = os.path.join(bench_dir, "attsim_bench_flops")
-    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
-        flops_json = tmp.name
-    run([flops_exe, flops_json])
-    with open(flops_json) as f:
-        flops = json.load(f)
-    os.unlink(flops_json)
+    _, flops = run_json(lambda out: [flops_exe, out])
     result["commands"]["flops"] = flops_exe
     result["flops_per_step"] = {k: v["step"]["flops"] for k, v in flops.items()}
     result["flops_per_rhs"] = {k: v["rhs"]["flops"] for k, v in flops.items()}
@@ -190,12 +192,7 @@ def main():
 
     # 4. Work-precision.
     wp_exe = os.path.join(bench_dir, "attsim_bench_work_precision")
-    with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
-        wp_json = tmp.name
-    run([wp_exe, wp_json])
-    with open(wp_json) as f:
-        wp = json.load(f)
-    os.unlink(wp_json)
+    _, wp = run_json(lambda out: [wp_exe, out])
     result["commands"]["work_precision"] = wp_exe
     for r in wp["rows"]:
         r["host_ms"] = round(r["steps"] * ns[f"{r['scalar']}_{r['case']}"] / 1e6, 3)
