@@ -10,6 +10,7 @@ template <typename T> struct Constants {
   static constexpr T dipole_reference_radius = T(6371.2e3);    //!< [m] IGRF reference radius
   static constexpr T vacuum_permeability = T(1.25663706212e-6);  //!< [H/m] μ0
   static constexpr T pi = T(3.14159265358979323846264338327950288L);  //!< π
+  static constexpr T inv_two_pi = T(0.159154943091895335768883763372514362L);  //!< 1/(2π)
 };
 
 }  // namespace attsim

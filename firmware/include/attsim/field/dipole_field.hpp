@@ -48,7 +48,7 @@ template <typename T> class DipoleField {
   /// (slower, and on newlib a deeper stack) however long the mission. 2π is split Cody–Waite style into
   /// 6.28125 (exact, 8 significant bits, so k·6.28125 is exact for |k| < 2^16 in float) and the rest.
   static T reduce_angle(T u) noexcept {
-    const T k = std::floor(u * T(0.15915494309189533577) + T(0.5));  // u / 2π: k is rounded anyway
+    const T k = std::floor(u * Constants<T>::inv_two_pi + T(0.5));  // a product, not u / 2π: k is rounded
     return (u - k * T(6.28125)) - k * T(1.9353071795864769253e-3);
   }
 
