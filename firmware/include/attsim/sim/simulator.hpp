@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -129,8 +130,11 @@ template <typename T> class Simulator {
     const TorqueContext<T> c = sys_.context(x_, time());
     Vec3<T> each[StandardTorques<T>::size];
     sys_.torques.contributions(c, each);
-    // A disabled model contributes an exact zero, so this is the sum the right-hand side forms.
-    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], ((each[0] + each[1]) + each[2]) + each[3]};
+    // A disabled model contributes an exact zero, so this is the sum the right-hand side forms, in the
+    // same order.
+    Vec3<T> total = each[0];
+    for (std::size_t i = 1; i < StandardTorques<T>::size; ++i) total += each[i];
+    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], total};
   }
 
  private:
