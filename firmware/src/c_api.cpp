@@ -148,6 +148,19 @@ attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f)
   return f(s->sim);
 }
 
+// The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
+template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
+  for (const attsim::Vec3<T>& v : tt.each)
+    if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;
+  if (!attsim::all_finite(tt.total)) return ATTSIM_NON_FINITE_STATE;
+  copy3<T>(tt.template of<attsim::GravityGradient<T>>(), out.gravity_gradient);
+  copy3<T>(tt.template of<attsim::PermanentDipole<T>>(), out.magnet);
+  copy3<T>(tt.template of<attsim::InducedMagnetization<T>>(), out.shell);
+  copy3<T>(tt.template of<attsim::AerodynamicDrag<T>>(), out.aero);
+  copy3<T>(tt.total, out.total);
+  return ATTSIM_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -189,16 +202,7 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
   }                                                                                                    \
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out) {            \
     return read<T>(sim, out, [&](const attsim::Simulator<T>& m) {                                      \
-      const attsim::TorqueTelemetry<T> tt = m.torques();                                               \
-      if (!attsim::all_finite(tt.gravity_gradient) || !attsim::all_finite(tt.magnet) ||                \
-          !attsim::all_finite(tt.shell) || !attsim::all_finite(tt.aero) || !attsim::all_finite(tt.total)) \
-        return ATTSIM_NON_FINITE_STATE; /* overflow at this state: nothing written */                  \
-      copy3<T>(tt.gravity_gradient, out->gravity_gradient);                                            \
-      copy3<T>(tt.magnet, out->magnet);                                                                \
-      copy3<T>(tt.shell, out->shell);                                                                  \
-      copy3<T>(tt.aero, out->aero);                                                                    \
-      copy3<T>(tt.total, out->total);                                                                  \
-      return ATTSIM_OK;                                                                                \
+      return torques_out<T>(m.torques(), *out);                                                        \
     });                                                                                                \
   }
 

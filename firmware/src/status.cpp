@@ -24,6 +24,15 @@ constexpr const char* kStatusName[] = {
     "simulator_faulted",
     "step_count_too_large",
     "energy_undefined",
+    "zero_rod_axis",
+    "non_positive_rod_volume",
+    "non_positive_rod_coercivity",
+    "non_positive_rod_saturation",
+    "invalid_rod_remanence",
+    "rod_flux_density_out_of_range",
+    "too_many_rods",
+    "asymmetric_eddy_tensor",
+    "indefinite_eddy_tensor",
 };
 static_assert(sizeof(kStatusName) / sizeof(kStatusName[0]) == static_cast<unsigned>(status_count),
               "every Status needs a name");

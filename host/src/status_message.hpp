@@ -33,7 +33,16 @@ constexpr const char* status_message(Status s) noexcept {
     case Status::step_count_too_large:
       return "the steps requested exceed the per-call limit or the tick counter's range";
     case Status::energy_undefined:
-      return "the Jacobi integral is not defined for an inclined orbit with magnetic torques";
+      return "the Jacobi integral is not defined for this configuration (an inclined orbit with magnetic torques, or a dissipative model)";
+    case Status::zero_rod_axis: return "a hysteresis rod's axis is the zero vector";
+    case Status::non_positive_rod_volume: return "a hysteresis rod's volume is not positive";
+    case Status::non_positive_rod_coercivity: return "a hysteresis rod's coercivity H_c is not positive";
+    case Status::non_positive_rod_saturation: return "a hysteresis rod's saturation flux density B_s is not positive";
+    case Status::invalid_rod_remanence: return "a hysteresis rod's remanence B_r is not between 0 and its saturation B_s (exclusive)";
+    case Status::rod_flux_density_out_of_range: return "a hysteresis rod's initial flux density is not strictly inside (-B_s, B_s)";
+    case Status::too_many_rods: return "the rod count is negative or above the rod set's capacity";
+    case Status::asymmetric_eddy_tensor: return "the eddy-current damping tensor is not symmetric";
+    case Status::indefinite_eddy_tensor: return "the eddy-current damping tensor is not positive semi-definite";
   }
   return "unknown status code";
 }

@@ -13,7 +13,7 @@ using Sim = attsim::Simulator<S>;
 extern "C" {
 Sim attsim_probe_simulator;                                   //!< the whole instance
 Sim::Dynamics attsim_probe_dynamics;                          //!< right-hand side and its parameters
-attsim::StandardTorques<S> attsim_probe_torque_set;           //!< the four torque models
+attsim::StandardModels<S> attsim_probe_torque_set;            //!< the four torque models
 attsim::InducedMagnetization<S> attsim_probe_induced;         //!< largest torque model (K tensor)
 attsim::DipoleField<S> attsim_probe_field;                    //!< field on the orbit
 attsim::CircularOrbit<S> attsim_probe_orbit;                  //!< orbit parameters

@@ -15,6 +15,7 @@ set(firmware_tests
   sim/simulator_step_test
   sim/invariants_test
   sim/sign_sensitivity_test
+  sim/open_model_test
 )
 foreach(t IN LISTS firmware_tests)
   string(REPLACE "/" "_" name "firmware_${t}")

@@ -13,8 +13,15 @@ namespace attsim {
 
 #define ATTSIM_LINT_INSTANTIATE(T)                                                                         \
   template class Simulator<T>;                                                                            \
-  template struct AttitudeDynamics<T, StandardTorques<T>>;                                                \
-  template struct TorqueSet<T, GravityGradient<T>, PermanentDipole<T>, InducedMagnetization<T>, AerodynamicDrag<T>>; \
+  template class Simulator<T, PassiveMagneticModels<T>>;                                                  \
+  template struct AttitudeDynamics<T, StandardModels<T>>;                                                 \
+  template struct AttitudeDynamics<T, PassiveMagneticModels<T>>;                                          \
+  template struct ModelSet<T, GravityGradient<T>, PermanentDipole<T>, InducedMagnetization<T>, AerodynamicDrag<T>>; \
+  template struct HysteresisRod<T>;                                                                       \
+  template struct HysteresisRodCoefficients<T>;                                                           \
+  template struct HysteresisRods<T>;                                                                      \
+  template struct EddyCurrentDamping<T>;                                                                  \
+  template void sin_cos_quarter_wave<T>(T, T&, T&) noexcept;                                              \
   template class Rk4<StateVector<T>>;                                                                     \
   template class DipoleField<T>;                                                                          \
   template struct CircularOrbit<T>;                                                                       \
@@ -32,9 +39,9 @@ namespace attsim {
   template Vec3<T> angles_from_dcm<T>(const Mat3<T>&) noexcept;                                           \
   template Status validate<T>(const SimulatorParams<T>&) noexcept;                                        \
   template Status make_shell<T>(T, const Vec3<T>&, InducedMagnetization<T>&) noexcept;                    \
-  template bool jacobi_integral_defined<T, StandardTorques<T>>(const AttitudeDynamics<T, StandardTorques<T>>&) noexcept; \
-  template T jacobi_integral<T, StandardTorques<T>>(const AttitudeDynamics<T, StandardTorques<T>>&,     \
-                                                    const StateVector<T>&, T) noexcept;
+  template bool jacobi_integral_defined<T, StandardModels<T>>(const AttitudeDynamics<T, StandardModels<T>>&) noexcept; \
+  template T jacobi_integral<T, StandardModels<T>>(const AttitudeDynamics<T, StandardModels<T>>&,       \
+                                                   const StateVector<T>&, T) noexcept;
 
 ATTSIM_LINT_INSTANTIATE(float)
 ATTSIM_LINT_INSTANTIATE(double)

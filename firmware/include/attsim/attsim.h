@@ -42,6 +42,15 @@ typedef enum attsim_status {
   ATTSIM_SIMULATOR_FAULTED,
   ATTSIM_STEP_COUNT_TOO_LARGE,
   ATTSIM_ENERGY_UNDEFINED,
+  ATTSIM_ZERO_ROD_AXIS,
+  ATTSIM_NON_POSITIVE_ROD_VOLUME,
+  ATTSIM_NON_POSITIVE_ROD_COERCIVITY,
+  ATTSIM_NON_POSITIVE_ROD_SATURATION,
+  ATTSIM_INVALID_ROD_REMANENCE,
+  ATTSIM_ROD_FLUX_DENSITY_OUT_OF_RANGE,
+  ATTSIM_TOO_MANY_RODS,
+  ATTSIM_ASYMMETRIC_EDDY_TENSOR,
+  ATTSIM_INDEFINITE_EDDY_TENSOR,
   /* Not a status: a negative 32-bit enumerator gives the enum the range of int, so that any int a
      caller passes is a value of the type (attsim_status_name answers "unknown"). */
   ATTSIM_STATUS_INT_RANGE_ = -0x7FFFFFFF - 1

@@ -26,4 +26,7 @@ TEST(Status, CEnumMatchesTheCppEnum) {
   LONGS_EQUAL(static_cast<int>(attsim::Status::energy_undefined), ATTSIM_ENERGY_UNDEFINED);
   LONGS_EQUAL(static_cast<int>(attsim::Status::non_finite_state), ATTSIM_NON_FINITE_STATE);
   STRCMP_EQUAL("zero_shell_axis", attsim_status_name(ATTSIM_ZERO_SHELL_AXIS));
+  LONGS_EQUAL(static_cast<int>(attsim::Status::indefinite_eddy_tensor), ATTSIM_INDEFINITE_EDDY_TENSOR);
+  LONGS_EQUAL(attsim::status_count, ATTSIM_INDEFINITE_EDDY_TENSOR + 1);
+  STRCMP_EQUAL("invalid_rod_remanence", attsim_status_name(ATTSIM_INVALID_ROD_REMANENCE));
 }

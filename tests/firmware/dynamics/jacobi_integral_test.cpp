@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "attsim/dynamics/jacobi_integral.hpp"
-#include "attsim/dynamics/torque_set.hpp"
+#include "attsim/dynamics/model_set.hpp"
 #include "attsim/torques/aerodynamic_drag.hpp"
 #include "attsim/torques/gravity_gradient.hpp"
 #include "attsim/torques/induced_magnetization.hpp"
@@ -17,7 +17,7 @@ using attsim::Vec3;
 using attsim::Vec4;
 
 namespace {
-using Set = attsim::TorqueSet<double, attsim::GravityGradient<double>, attsim::PermanentDipole<double>,
+using Set = attsim::ModelSet<double, attsim::GravityGradient<double>, attsim::PermanentDipole<double>,
                               attsim::InducedMagnetization<double>, attsim::AerodynamicDrag<double>>;
 using Dynamics = attsim::AttitudeDynamics<double, Set>;
 
@@ -88,7 +88,7 @@ TEST(JacobiIntegral, EachTorqueIsMinusTheGradientOfItsPotential) {
     const Mat3<double> C = attsim::dcm_from_quaternion<double>(x.head<4>());
     const auto c0 = d.context(x, 0.0);
     Vec3<double> each[Set::size];
-    d.torques.contributions(c0, each);
+    d.torques.contributions(c0, nullptr, each);
     for (int axis = 0; axis < 3; ++axis) {
       Vec3<double> th = Vec3<double>::Zero();
       th(axis) = h;

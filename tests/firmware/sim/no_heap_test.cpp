@@ -45,7 +45,7 @@ template <typename T> std::uint64_t allocations_in_init_and_1000_steps() {
   const attsim::Status s2 = sim.step(1000);
   T e = T(0);
   sim.energy(e);
-  const attsim::TorqueTelemetry<T> tt = sim.torques();
+  const auto tt = sim.torques();
   const std::uint64_t after = g_allocations;
   CHECK(s1 == attsim::Status::ok);
   CHECK(s2 == attsim::Status::ok);

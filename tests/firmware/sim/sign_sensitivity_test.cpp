@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "attsim/dynamics/jacobi_integral.hpp"
-#include "attsim/dynamics/torque_set.hpp"
+#include "attsim/dynamics/model_set.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/sim/simulator.hpp"
 
@@ -54,26 +54,26 @@ template <typename Set> double relative_drift() {
 TEST_GROUP(SignSensitivity){};
 
 TEST(SignSensitivity, TheCorrectModelConservesTheIntegral) {
-  const double drift = relative_drift<attsim::TorqueSet<double, GG<double>, PD<double>, IM<double>, AD<double>>>();
+  const double drift = relative_drift<attsim::ModelSet<double, GG<double>, PD<double>, IM<double>, AD<double>>>();
   CHECK(drift < 1e-10);
 }
 
 TEST(SignSensitivity, AFlippedGravityGradientBreaksConservation) {
-  const double drift = relative_drift<attsim::TorqueSet<double, Flipped<GG<double>>, PD<double>, IM<double>, AD<double>>>();
+  const double drift = relative_drift<attsim::ModelSet<double, Flipped<GG<double>>, PD<double>, IM<double>, AD<double>>>();
   CHECK(drift > 1e-6);
 }
 
 TEST(SignSensitivity, AFlippedPermanentDipoleBreaksConservation) {
-  const double drift = relative_drift<attsim::TorqueSet<double, GG<double>, Flipped<PD<double>>, IM<double>, AD<double>>>();
+  const double drift = relative_drift<attsim::ModelSet<double, GG<double>, Flipped<PD<double>>, IM<double>, AD<double>>>();
   CHECK(drift > 1e-6);
 }
 
 TEST(SignSensitivity, AFlippedShellBreaksConservation) {
-  const double drift = relative_drift<attsim::TorqueSet<double, GG<double>, PD<double>, Flipped<IM<double>>, AD<double>>>();
+  const double drift = relative_drift<attsim::ModelSet<double, GG<double>, PD<double>, Flipped<IM<double>>, AD<double>>>();
   CHECK(drift > 1e-6);
 }
 
 TEST(SignSensitivity, AFlippedDragBreaksConservation) {
-  const double drift = relative_drift<attsim::TorqueSet<double, GG<double>, PD<double>, IM<double>, Flipped<AD<double>>>>();
+  const double drift = relative_drift<attsim::ModelSet<double, GG<double>, PD<double>, IM<double>, Flipped<AD<double>>>>();
   CHECK(drift > 1e-6);
 }

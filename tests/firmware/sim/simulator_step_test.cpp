@@ -97,10 +97,13 @@ TEST(SimulatorStep, TelemetryTotalIsTheSumOfTheEnabledContributions) {
   p.q_OB = attsim::Vec4<double>(0.9, 0.1, -0.3, 0.2);
   attsim::Simulator<double> sim;
   CHECK(sim.init(p) == Status::ok);
-  const attsim::TorqueTelemetry<double> t = sim.torques();
-  CHECK(t.gravity_gradient.norm() > 0.0);
-  CHECK(t.magnet.norm() > 0.0);
-  DOUBLES_EQUAL(0.0, t.shell.norm(), 0.0);  // off
-  CHECK(t.aero.norm() > 0.0);
-  DOUBLES_EQUAL(0.0, (t.total - (t.gravity_gradient + t.magnet + t.aero)).norm(), 1e-20);
+  const auto t = sim.torques();
+  const Vec3<double>& gg = t.of<attsim::GravityGradient<double>>();
+  const Vec3<double>& magnet = t.of<attsim::PermanentDipole<double>>();
+  const Vec3<double>& aero = t.of<attsim::AerodynamicDrag<double>>();
+  CHECK(gg.norm() > 0.0);
+  CHECK(magnet.norm() > 0.0);
+  DOUBLES_EQUAL(0.0, t.of<attsim::InducedMagnetization<double>>().norm(), 0.0);  // off
+  CHECK(aero.norm() > 0.0);
+  DOUBLES_EQUAL(0.0, (t.total - (gg + magnet + aero)).norm(), 1e-20);
 }

@@ -25,10 +25,19 @@ enum class Status : int {
   simulator_faulted,             //!< a previous step failed; re-initialise before stepping again
   step_count_too_large,          //!< step(n) with n above the per-call limit or past the last tick
   energy_undefined,              //!< the Jacobi integral does not exist for this configuration
+  zero_rod_axis,                 //!< a hysteresis rod's axis is the zero vector
+  non_positive_rod_volume,       //!< a hysteresis rod's volume V is <= 0
+  non_positive_rod_coercivity,   //!< a hysteresis rod's coercivity H_c is <= 0
+  non_positive_rod_saturation,   //!< a hysteresis rod's saturation B_s is <= 0
+  invalid_rod_remanence,         //!< a hysteresis rod's remanence is not in 0 < B_r < B_s
+  rod_flux_density_out_of_range, //!< a hysteresis rod's initial flux density has |B(0)| >= B_s
+  too_many_rods,                 //!< the rod count is negative or above the capacity
+  asymmetric_eddy_tensor,        //!< the eddy-current damping tensor M is not symmetric
+  indefinite_eddy_tensor,        //!< the eddy-current damping tensor M is not positive semi-definite
 };
 
 /// Number of distinct Status values (for tables and tests).
-inline constexpr int status_count = static_cast<int>(Status::energy_undefined) + 1;
+inline constexpr int status_count = static_cast<int>(Status::indefinite_eddy_tensor) + 1;
 
 /// A stable, lower-case identifier for each status, e.g. "non_positive_inertia"; "unknown" otherwise.
 const char* status_name(Status s) noexcept;

@@ -1,10 +1,11 @@
 // attsim/dynamics/attitude_dynamics.hpp — the right-hand side: sys(x, dxdt, t).
 //
-// State x = (q_OB, omega_BN_B) (core/types.hpp). Equations (MODEL.md §2):
+// State x = (q_OB, omega_BN_B, models' variables) (dynamics/model.hpp). Equations (MODEL.md §2):
 //   ω_rel = ω − ω0 Ŷ_B                      (omega_BO_B, relative to the orbital frame)
 //   q̇_OB = ½ q_OB ⊗ (0, ω_rel)              (kinematics; reproduces dv_B/dt = v_B × ω_rel for v fixed in O)
 //   J ω̇ = M − ω × J ω                       (Euler's equations, J = diag(A, B, C))
-// The field and every torque are evaluated from the stage state and the stage time t.
+//   ṡ = the models' own state equations (dynamics/model_set.hpp)
+// The field, the rates and every torque are evaluated from the stage state and the stage time t.
 // Cost (docs/performance.md): one direction-cosine matrix per evaluation, shared by the kinematics,
 // the field and every torque through the TorqueContext; the field is rotated into body axes only when
 // a magnetic torque is on, and with a field constant in O (equatorial orbit) that is three products;
@@ -13,6 +14,7 @@
 
 #include "attsim/core/inline.hpp"
 #include "attsim/core/types.hpp"
+#include "attsim/dynamics/model.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 #include "attsim/field/dipole_field.hpp"
 #include "attsim/math/quaternion.hpp"
@@ -20,13 +22,16 @@
 
 namespace attsim {
 
-template <typename T, typename TorqueSetT> struct AttitudeDynamics {
+template <typename T, typename ModelSetT> struct AttitudeDynamics {
+  static constexpr int state_size = 7 + ModelSetT::state_size;  //!< attitude, rate and models' variables
+  using State = ExtendedState<T, ModelSetT::state_size>;          //!< the integrated state
+
   Vec3<T> inertia = Vec3<T>::Ones();      //!< [kg m^2] principal moments (A, B, C); set through set_orbit
   Vec3<T> inv_inertia = Vec3<T>::Ones();  //!< [1/(kg m^2)] (1/A, 1/B, 1/C), rounded once by set_orbit
   T omega0 = T(0);                        //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
   T arg_latitude0 = T(0);                 //!< [rad] argument of latitude u at t = 0
   DipoleField<T> field;                   //!< geomagnetic dipole on this orbit
-  TorqueSetT torques;                     //!< the torque models
+  ModelSetT torques;                     //!< the models (torques and their states)
 
   /// Sets inertia, orbit and field from their parameters (torques are set separately).
   void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const DipoleFieldParams<T>& field_params) noexcept {
@@ -37,13 +42,14 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
   }
 
-  /// Attitude, orbital axes and field in body axes for state x at time t [s].
-  TorqueContext<T> context(const StateVector<T>& x, T t) const noexcept { return stage_context(x, t); }
+  /// Attitude, orbital axes, field (and, when a model needs them, rates) for state x at time t [s].
+  TorqueContext<T> context(const State& x, T t) const noexcept { return stage_context(x, t); }
 
   /// context(x, t), always inlined: the right-hand side's own copy, whose context stays in registers
   /// (core/inline.hpp); telemetry and the Jacobi integral share the out-of-line context() (less flash).
-  ATTSIM_ALWAYS_INLINE TorqueContext<T> stage_context(const StateVector<T>& x, T t) const noexcept {
+  ATTSIM_ALWAYS_INLINE TorqueContext<T> stage_context(const State& x, T t) const noexcept {
     TorqueContext<T> c;
+    Vec3<T> dB_O_dt = Vec3<T>::Zero();  // [T/s] rate of the orbital components of the field
     c.C_OB = dcm_from_quaternion<T>(x.template head<4>());
     c.X_B = c.C_OB.row(0).transpose();
     c.Y_B = c.C_OB.row(1).transpose();
@@ -54,7 +60,12 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
       if (field.constant_in_orbit_frame()) {
         c.B_B = field.orbital(T(0))(1) * c.Y_B;
       } else {
-        const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
+        Vec3<T> B_O;
+        if (rates_needed()) {
+          field.orbital_and_rate(arg_latitude0 + omega0 * t, omega0, B_O, dB_O_dt);
+        } else {
+          B_O = field.orbital(arg_latitude0 + omega0 * t);
+        }
         c.B_B = B_O(0) * c.X_B + B_O(1) * c.Y_B + B_O(2) * c.Z_B;
       }
     } else {
@@ -63,16 +74,31 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     c.inertia = inertia;
     c.omega0 = omega0;
     c.t = t;
+    if (rates_needed()) {
+      // dB_B/dt = C_OBᵀ dB_O/dt − omega_BO_B × B_B (the body turns under the field).
+      c.omega_BN_B = x.template segment<3>(4);
+      c.omega_BO_B = c.omega_BN_B - omega0 * c.Y_B;
+      c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+    }
     return c;
   }
 
+  /// True when an enabled model reads the rates (false at compile time for a set that never does).
+  bool rates_needed() const noexcept {
+    if constexpr (ModelSetT::may_need_rates) {
+      return torques.any_rates_enabled();
+    } else {
+      return false;
+    }
+  }
+
   /// Relative rate omega_BO_B [rad/s] for state x with its context c.
-  Vec3<T> relative_rate(const StateVector<T>& x, const TorqueContext<T>& c) const noexcept {
-    return x.template tail<3>() - omega0 * c.Y_B;
+  Vec3<T> relative_rate(const State& x, const TorqueContext<T>& c) const noexcept {
+    return x.template segment<3>(4) - omega0 * c.Y_B;
   }
 
   /// dxdt = f(x, t).
-  void operator()(const StateVector<T>& x, StateVector<T>& dxdt, T t) const noexcept {
+  void operator()(const State& x, State& dxdt, T t) const noexcept {
     const TorqueContext<T> c = stage_context(x, t);
     const T w0 = x(4), w1 = x(5), w2 = x(6);
     // q̇ = q ⊗ (0, ω_rel/2), written out: the zero scalar part costs nothing.
@@ -85,7 +111,7 @@ template <typename T, typename TorqueSetT> struct AttitudeDynamics {
     dxdt(2) = qw * h1 - qx * h2 + qz * h0;
     dxdt(3) = qw * h2 + qx * h1 - qy * h0;
     // ω̇ = J⁻¹ (M − ω × J ω).
-    const Vec3<T> M = torques.total(c);
+    const Vec3<T> M = torques.total(c, x.data() + 7, dxdt.data() + 7);
     const T Jw0 = inertia(0) * w0, Jw1 = inertia(1) * w1, Jw2 = inertia(2) * w2;
     // Multiplied by the stored 1/J rather than divided: a division is the slowest operation on the path
     // of every stage. The rounded reciprocal makes this the body whose moments are within half an ulp of

@@ -1,22 +1,25 @@
 // attsim/dynamics/jacobi_integral.hpp — the Jacobi integral E of MODEL.md §5 (paper 1 eq. 1.6, paper 2 eq. 4).
 //
 //   E = ½ ω_relᵀ J ω_rel − ½ ω0² Ŷ_Bᵀ J Ŷ_B + Σ (potential of each enabled torque)      [J]
-// It is conserved when the field is constant in the orbital frame (equatorial orbit) or no magnetic
-// torque is on; otherwise it is not an integral and jacobi_integral_defined() is false.
+// It is conserved when every enabled model is conservative and the field is constant in the orbital frame
+// (equatorial orbit) or no magnetic model is on; otherwise it is not an integral and
+// jacobi_integral_defined() is false (jacobi_integral() then gives the value of the conservative part).
 #pragma once
 
 #include "attsim/dynamics/attitude_dynamics.hpp"
 
 namespace attsim {
 
-template <typename T, typename TorqueSetT>
-inline bool jacobi_integral_defined(const AttitudeDynamics<T, TorqueSetT>& sys) noexcept {
-  return !sys.torques.any_magnetic_enabled() || sys.field.constant_in_orbit_frame();
+template <typename T, typename ModelSetT>
+inline bool jacobi_integral_defined(const AttitudeDynamics<T, ModelSetT>& sys) noexcept {
+  return sys.torques.all_enabled_conservative() &&
+         (!sys.torques.any_magnetic_enabled() || sys.field.constant_in_orbit_frame());
 }
 
 /// E [J] at state x and time t (t only matters through the field, which E requires to be constant).
-template <typename T, typename TorqueSetT>
-inline T jacobi_integral(const AttitudeDynamics<T, TorqueSetT>& sys, const StateVector<T>& x, T t) noexcept {
+template <typename T, typename ModelSetT>
+inline T jacobi_integral(const AttitudeDynamics<T, ModelSetT>& sys,
+                         const typename AttitudeDynamics<T, ModelSetT>::State& x, T t) noexcept {
   const TorqueContext<T> c = sys.context(x, t);
   const Vec3<T> w_rel = sys.relative_rate(x, c);
   const T kinetic = T(0.5) * w_rel.dot(sys.inertia.cwiseProduct(w_rel));

@@ -1,7 +1,9 @@
-// attsim/dynamics/torque_context.hpp — what a torque model may read at one evaluation (one RK stage).
+// attsim/dynamics/torque_context.hpp — what a model may read at one evaluation (one RK stage).
 //
-// Built once per evaluation from the stage state and time, then shared by every torque, so the DCM,
-// the orbital unit vectors and the field are computed once however many torques are on.
+// Built once per evaluation from the stage state and time, then shared by every model of the set, so the
+// DCM, the orbital unit vectors, the field and the rates are computed once however many models are on.
+// The rates (omega_BN_B, omega_BO_B) and the field's rate dB_B_dt are filled when an enabled model of the
+// set declares `needs_rates` (dynamics/model.hpp); otherwise they are zero.
 #pragma once
 
 #include "attsim/core/types.hpp"
@@ -17,6 +19,10 @@ template <typename T> struct TorqueContext {
   Vec3<T> inertia;    //!< [kg m^2] principal moments (A, B, C)
   T omega0;           //!< [rad/s] orbital rate
   T t;                //!< [s] time of this evaluation
+  Vec3<T> omega_BN_B = Vec3<T>::Zero();  //!< [rad/s] absolute rate of the stage, body axes
+  Vec3<T> omega_BO_B = Vec3<T>::Zero();  //!< [rad/s] rate relative to the orbital frame, body axes
+  Vec3<T> dB_B_dt = Vec3<T>::Zero();     //!< [T/s] rate of the body components of the field:
+                                         //!< C_OBᵀ (dB_O/dt) − omega_BO_B × B_B
 };
 
 }  // namespace attsim

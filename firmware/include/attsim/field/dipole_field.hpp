@@ -2,7 +2,8 @@
 //
 // In orbital components on a circular orbit of radius R, inclination i, argument of latitude u:
 //   B_O = B_e (R_ref / R)³ · (sin i cos u, cos i, −2 sin i sin u)      [T], axes (X, Y, Z)
-// On a prograde equatorial orbit B_O = B_e (R_ref/R)³ Ŷ is constant in O.
+// On a prograde equatorial orbit B_O = B_e (R_ref/R)³ Ŷ is constant in O. With u̇ = ω0, the rate of the
+// orbital components is dB_O/dt = B_e (R_ref/R)³ ω0 · (−sin i sin u, 0, −2 sin i cos u)   [T/s].
 #pragma once
 
 #include <cmath>
@@ -42,6 +43,22 @@ template <typename T> class DipoleField {
     if (constant_in_orbit_frame_) return Vec3<T>(T(0), b0_ * cos_i_, T(0));
     const T v = reduce_angle(u);
     return Vec3<T>(b0_ * sin_i_ * std::cos(v), b0_ * cos_i_, T(-2) * b0_ * sin_i_ * std::sin(v));
+  }
+
+  /// B_O [T] and its rate dB_O/dt [T/s] at argument of latitude u [rad] on an orbit of rate ω0 [rad/s]
+  /// (one sine and one cosine for both).
+  void orbital_and_rate(T u, T omega0, Vec3<T>& B_O, Vec3<T>& dB_O_dt) const noexcept {
+    if (constant_in_orbit_frame_) {
+      B_O = Vec3<T>(T(0), b0_ * cos_i_, T(0));
+      dB_O_dt.setZero();
+      return;
+    }
+    const T v = reduce_angle(u);
+    const T c = std::cos(v), s = std::sin(v);
+    const T b = b0_ * sin_i_;
+    B_O = Vec3<T>(b * c, b0_ * cos_i_, T(-2) * b * s);
+    const T bw = b * omega0;
+    dB_O_dt = Vec3<T>(-bw * s, T(0), T(-2) * bw * c);
   }
 
   /// u − 2πk in [−π, π] for the nearest whole k, so sin and cos never take the long-argument path

@@ -1,6 +1,6 @@
 // attsim/sim/simulator.hpp — the on-board propagator: validated set-up, fixed-step RK4, telemetry.
 //
-// Usage:   attsim::Simulator<float> sim;            // no allocation, ever
+// Usage:   attsim::Simulator<float> sim;            // the standard models; no allocation, ever
 //          if (sim.init(params) != attsim::Status::ok) { ... }
 //          sim.step(10);                             // ten steps of params.dt
 //          attsim::Vec4<float> q = sim.q_OB();
@@ -9,55 +9,81 @@
 // simulator_faulted until init() is called again). A step fails with non_finite_state when the new
 // state, the quaternion's norm before renormalisation, or the time at the end of the call would not be
 // a finite number.
+// Simulator<T, Models> runs any model set (dynamics/model_set.hpp, sim/model_sets.hpp): init(p, extra...)
+// takes the standard torques from p and each further model from `extra` (matched by type; a model of the
+// set given by neither is default-constructed, i.e. off). Models with state are integrated by the same
+// RK4 step; after each step their states are brought back into their domains (held_mask() tells which
+// variables ever had to be held since init).
 #pragma once
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
 #include "attsim/dynamics/attitude_dynamics.hpp"
 #include "attsim/dynamics/jacobi_integral.hpp"
-#include "attsim/dynamics/torque_set.hpp"
+#include "attsim/dynamics/model_set.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/math/angles.hpp"
+#include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "attsim/sim/tick_clock.hpp"
 
 namespace attsim {
 
-/// The standard torque set, in telemetry order.
-template <typename T>
-using StandardTorques =
-    TorqueSet<T, GravityGradient<T>, PermanentDipole<T>, InducedMagnetization<T>, AerodynamicDrag<T>>;
+/// Each model's body-axis torque at the current state [N m], indexed as the set (Set::index_of<M>()).
+template <typename Set> struct TorqueTelemetry {
+  using T = typename Set::Scalar;  //!< scalar of the set
+  Vec3<T> each[Set::size];         //!< [N m] one per model, zero for a disabled one
+  Vec3<T> total;                   //!< [N m] sum of the enabled ones
 
-/// Per-torque body-axis torques at the current state [N m], in StandardTorques order.
-template <typename T> struct TorqueTelemetry {
-  Vec3<T> gravity_gradient;  //!< [N m]
-  Vec3<T> magnet;            //!< [N m]
-  Vec3<T> shell;             //!< [N m]
-  Vec3<T> aero;              //!< [N m]
-  Vec3<T> total;             //!< [N m] sum of the enabled ones
+  /// The torque of model type M [N m].
+  template <typename M> const Vec3<T>& of() const noexcept { return each[Set::template index_of<M>()]; }
 };
 
-template <typename T> class Simulator {
+namespace detail {
+/// Which model variables had to be held since init (only where the set has any).
+template <bool> struct HeldMask {
+  std::uint32_t held = 0;  //!< bit k: the set's variable k was held by constrain()
+};
+template <> struct HeldMask<false> {};
+}  // namespace detail
+
+template <typename T, typename Models = StandardModels<T>>
+class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
  public:
-  using Dynamics = AttitudeDynamics<T, StandardTorques<T>>;
+  using ModelSetType = Models;                     //!< the model set
+  using Dynamics = AttitudeDynamics<T, Models>;     //!< the right-hand side
+  using State = typename Dynamics::State;           //!< (q_OB, omega_BN_B, models' variables)
+  static constexpr int model_state_size = Models::state_size;  //!< models' variables after the attitude's 7
 
   static constexpr std::uint32_t max_steps_per_call = 1u << 24;  //!< step(n) refuses larger n
 
-  /// Validates p and sets the simulator up; on error the simulator is left as it was.
-  Status init(const SimulatorParams<T>& p) noexcept {
-    const Status s = validate(p);
+  /// Validates p and the extra models and sets the simulator up; on error the simulator is left as it
+  /// was. The standard torques of the set come from p, every extra model replaces the set's model of its
+  /// type, the others are default-constructed (off).
+  template <typename... Extra> Status init(const SimulatorParams<T>& p, const Extra&... extra) noexcept {
+    static_assert((Models::template contains<Extra>() && ...), "every extra model must be in the set");
+    Status s = validate(p);
     if (s != Status::ok) return s;
-    // p is valid: from here on nothing can fail, so the members are written in place.
+    if ((s = validate_extras(extra...)) != Status::ok) return s;
+    // p and the extras are valid: from here on nothing can fail, so the members are written in place.
     sys_.set_orbit(p.inertia, p.orbit, p.field);
-    sys_.torques.models = std::make_tuple(p.gravity_gradient, p.magnet, p.shell, p.aero);
+    std::apply([&](auto&... m) { (from_params(m, p), ...); }, sys_.torques.models);
+    ((sys_.torques.template get<Extra>() = extra), ...);
+    sys_.torques.prepare();
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
+    x_.setZero();
     x_.template head<4>() = q_scaled / q_scaled.norm();
-    x_.template tail<3>() = p.omega_BN_B;
+    x_.template segment<3>(4) = p.omega_BN_B;
+    if constexpr (model_state_size > 0) {
+      sys_.torques.initial_state(sys_.context(x_, p.t0), x_.data() + 7);
+      this->held = 0;
+    }
     clock_.t0 = p.t0;
     clock_.dt = p.dt;
     clock_.ticks = 0;
@@ -76,15 +102,17 @@ template <typename T> class Simulator {
       faulted_ = true;
       return Status::non_finite_state;
     }
-    const StateVector<T> x_start = x_;
+    const State x_start = x_;
     const std::uint32_t ticks_start = clock_.ticks;
     for (std::uint32_t i = 0; i < n; ++i) {
-      StateVector<T> x_next;
+      State x_next;
       stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
       Vec4<T> q = x_next.template head<4>();
       const T q_norm2 = q.squaredNorm();  // outside the normal range, q / |q| is zero or inaccurate
       q *= inverse_norm(q_norm2);
       x_next.template head<4>() = q;
+      std::uint32_t held_now = 0;
+      if constexpr (model_state_size > 0) held_now = sys_.torques.constrain(x_next.data() + 7);
       if (!all_finite(x_next) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
         x_ = x_start;
@@ -93,6 +121,7 @@ template <typename T> class Simulator {
         return Status::non_finite_state;
       }
       x_ = x_next;
+      if constexpr (model_state_size > 0) this->held |= held_now;
       ++clock_.ticks;
     }
     return Status::ok;
@@ -102,8 +131,28 @@ template <typename T> class Simulator {
   bool faulted() const noexcept { return faulted_; }          //!< a step failed since init()
 
   Vec4<T> q_OB() const noexcept { return x_.template head<4>(); }          //!< [-] attitude of B in O
-  Vec3<T> omega_BN_B() const noexcept { return x_.template tail<3>(); }    //!< [rad/s] absolute rate
-  const StateVector<T>& state() const noexcept { return x_; }             //!< (q_OB, omega_BN_B)
+  Vec3<T> omega_BN_B() const noexcept { return x_.template segment<3>(4); }  //!< [rad/s] absolute rate
+  const State& state() const noexcept { return x_; }                      //!< (q_OB, omega_BN_B, models')
+  const Models& models() const noexcept { return sys_.torques; }          //!< the models as initialised
+
+  /// Model M's state variables (model_state_size<M> of them, e.g. the rods' B_i [T]), null if it has none.
+  template <typename M> const T* state_of() const noexcept {
+    if constexpr (model_state_size_of<M>() > 0) {
+      return x_.data() + 7 + Models::template state_offset<Models::template index_of<M>()>();
+    } else {
+      return nullptr;
+    }
+  }
+
+  /// Bit k set when the set's model variable k (state()(7 + k)) had to be held in its domain by a step
+  /// since init (a hysteresis rod's B at ±(1 − 4ε) B_s); 0 for a set without model variables.
+  std::uint32_t held_mask() const noexcept {
+    if constexpr (model_state_size > 0) {
+      return this->held;
+    } else {
+      return 0u;
+    }
+  }
   T time() const noexcept { return clock_.time(); }                       //!< [s] current time
   std::uint32_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
   const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
@@ -125,22 +174,55 @@ template <typename T> class Simulator {
     return Status::ok;
   }
 
-  /// Each torque at the current state and time [N m].
-  TorqueTelemetry<T> torques() const noexcept {
+  /// The conservative models' part of E [J] (kinetic, centrifugal and their potentials) into `out`,
+  /// whether or not E is an integral; non_finite_state (out untouched) when it overflows.
+  Status conservative_energy(T& out) const noexcept {
+    if (!initialised_) return Status::not_initialised;
+    const T e = jacobi_integral(sys_, x_, time());
+    if (!is_finite(e)) return Status::non_finite_state;
+    out = e;
+    return Status::ok;
+  }
+
+  /// Each model's torque at the current state and time [N m].
+  TorqueTelemetry<Models> torques() const noexcept {
     const TorqueContext<T> c = sys_.context(x_, time());
-    Vec3<T> each[StandardTorques<T>::size];
-    sys_.torques.contributions(c, each);
+    TorqueTelemetry<Models> out;
+    sys_.torques.contributions(c, x_.data() + 7, out.each);
     // A disabled model contributes an exact zero, so this is the sum the right-hand side forms, in the
     // same order.
-    Vec3<T> total = each[0];
-    for (std::size_t i = 1; i < StandardTorques<T>::size; ++i) total += each[i];
-    return TorqueTelemetry<T>{each[0], each[1], each[2], each[3], total};
+    out.total = out.each[0];
+    for (std::size_t i = 1; i < Models::size; ++i) out.total += out.each[i];
+    return out;
   }
 
  private:
+  template <typename M> static constexpr int model_state_size_of() noexcept { return attsim::model_state_size<M>; }
+
+  static Status validate_extras() noexcept { return Status::ok; }
+  template <typename E, typename... Rest> static Status validate_extras(const E& e, const Rest&... rest) noexcept {
+    const Status s = e.validate();
+    return s != Status::ok ? s : validate_extras(rest...);
+  }
+
+  /// A standard torque from its member of p; any other model default-constructed.
+  template <typename M> static void from_params(M& m, const SimulatorParams<T>& p) noexcept {
+    if constexpr (std::is_same_v<M, GravityGradient<T>>) {
+      m = p.gravity_gradient;
+    } else if constexpr (std::is_same_v<M, PermanentDipole<T>>) {
+      m = p.magnet;
+    } else if constexpr (std::is_same_v<M, InducedMagnetization<T>>) {
+      m = p.shell;
+    } else if constexpr (std::is_same_v<M, AerodynamicDrag<T>>) {
+      m = p.aero;
+    } else {
+      m = M{};
+    }
+  }
+
   Dynamics sys_;                               //!< right-hand side with its parameters
-  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffers
-  StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B)
+  Rk4<State> stepper_;                         //!< RK4 stage buffers
+  State x_ = State::Zero();                    //!< current (q_OB, omega_BN_B, models' variables)
   TickClock<T> clock_;                         //!< t = t0 + ticks·dt
   bool initialised_ = false;                   //!< init() succeeded
   bool faulted_ = false;                       //!< a step failed

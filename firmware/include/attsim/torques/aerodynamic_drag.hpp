@@ -23,6 +23,8 @@ template <typename T> struct AerodynamicDrag {
 
   static constexpr bool magnetic = false;  //!< does not depend on the field
 
+  static constexpr bool conservative = true;  //!< derives from potential()
+
   Status validate() const noexcept {
     if (!is_finite(force) || !all_finite(r_cp_B)) return Status::non_finite_parameter;
     if (force < T(0)) return Status::negative_drag_force;

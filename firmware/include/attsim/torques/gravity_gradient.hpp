@@ -27,6 +27,8 @@ template <typename T> struct GravityGradient {
   }
 
   static constexpr bool magnetic = false;  //!< does not depend on the field
+
+  static constexpr bool conservative = true;  //!< derives from potential()
   Status validate() const noexcept { return Status::ok; }
 };
 

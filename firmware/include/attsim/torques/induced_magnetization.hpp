@@ -29,6 +29,8 @@ template <typename T> struct InducedMagnetization {
 
   static constexpr bool magnetic = true;  //!< depends on the field
 
+  static constexpr bool conservative = true;  //!< derives from potential()
+
   Status validate() const noexcept {
     if (!all_finite(K)) return Status::non_finite_parameter;
     const T scale = K.cwiseAbs().maxCoeff();

@@ -19,6 +19,8 @@ template <typename T> struct PermanentDipole {
   T potential(const TorqueContext<T>& c) const noexcept { return -m_B.dot(c.B_B); }
 
   static constexpr bool magnetic = true;  //!< depends on the field
+
+  static constexpr bool conservative = true;  //!< derives from potential()
   Status validate() const noexcept { return all_finite(m_B) ? Status::ok : Status::non_finite_parameter; }
 };
 

@@ -1,0 +1,207 @@
+// attsim/torques/hysteresis_rods.hpp — soft-magnetic hysteresis rods, their flux densities integrated
+// with the attitude (docs/model.md, hysteresis rods).
+//
+// Per rod: unit axis ê (body), volume V, coercivity H_c, remanence B_r, saturation B_s. With μ0 the
+// vacuum permeability, H = ê·B_B/μ0 [A/m], Ḣ = ê·(dB_B/dt)/μ0 and p = tan(π B_r/(2 B_s))/H_c [m/A]:
+//   limbs       B = (2 B_s/π) atan(p (H − H_c))  ascending (Ḣ > 0),  atan(p (H + H_c))  descending
+//   state       dB/dt = (2 p B_s/π) cos²(π B/(2 B_s)) ((H − H_opp)/(2 H_c))² Ḣ,
+//               H_opp = tan(π B/(2 B_s))/p − sgn(Ḣ) H_c    (the H of the opposite limb at this B)
+//   moment      m = (B V/μ0) ê [A m^2],  torque m × B_B [N m]
+// (Flatley & Henretty 1995; Gerhardt & Palo, SSC 2010, eqs. 20–21.) The bracket is 0 on the opposite
+// limb (just after a reversal of Ḣ) and 1 on the active one, which gives the minor loops.
+// Evaluation: with w = π (B_s − |B|)/(2 B_s) in [0, π/2], cos(π B/(2 B_s)) = sin w and
+// tan(π B/(2 B_s)) = sgn(B) cos w / sin w, so
+//   dB/dt = (2 p B_s/π)/(4 H_c²) · ((H + sgn(Ḣ) H_c) sin w − sgn(B) cos w/p)² · Ḣ,
+// a polynomial in sin w and cos w (math/quarter_wave.hpp): no division and no library call per stage,
+// and finite at |B| = B_s. The ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep
+// |ΔH| per step well below H_c (max_step_ratio()).
+// B stays strictly inside (−B_s, B_s): after each step constrain() holds it at ±(1 − 4ε) B_s and says so.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "attsim/core/constants.hpp"
+#include "attsim/core/finite.hpp"
+#include "attsim/core/status.hpp"
+#include "attsim/dynamics/torque_context.hpp"
+#include "attsim/math/quarter_wave.hpp"
+
+namespace attsim {
+
+/// One rod's parameters.
+template <typename T> struct HysteresisRod {
+  Vec3<T> axis_B = Vec3<T>(T(1), T(0), T(0));  //!< [-] rod axis, body axes (any non-zero length)
+  T volume = T(0);                             //!< [m^3] V > 0
+  T coercivity = T(0);                         //!< [A/m] H_c > 0
+  T remanence = T(0);                          //!< [T] B_r, 0 < B_r < B_s
+  T saturation = T(0);                         //!< [T] B_s > 0
+  bool has_initial_flux_density = false;       //!< use initial_flux_density; else the limb at init
+  T initial_flux_density = T(0);               //!< [T] B(0), |B(0)| < B_s (when given)
+
+  /// Shape factor p = tan(π B_r/(2 B_s))/H_c [m/A] (valid parameters).
+  T shape() const noexcept { return std::tan(Constants<T>::pi * remanence / (T(2) * saturation)) / coercivity; }
+
+  /// B [T] on the ascending (Ḣ > 0) or descending limb at H [A/m] (valid parameters).
+  T limb(T H, bool ascending) const noexcept {
+    const T shifted = ascending ? H - coercivity : H + coercivity;
+    return T(2) * saturation / Constants<T>::pi * std::atan(shape() * shifted);
+  }
+
+  /// First problem with these parameters (Status::ok when there is none).
+  Status validate() const noexcept {
+    if (!all_finite(axis_B) || !is_finite(volume) || !is_finite(coercivity) || !is_finite(remanence) ||
+        !is_finite(saturation) || !is_finite(initial_flux_density))
+      return Status::non_finite_parameter;
+    const T n = axis_B.norm();
+    if (!(n > T(0)) || !is_finite(n)) return Status::zero_rod_axis;
+    if (!(volume > T(0))) return Status::non_positive_rod_volume;
+    if (!(coercivity > T(0))) return Status::non_positive_rod_coercivity;
+    if (!(saturation > T(0))) return Status::non_positive_rod_saturation;
+    if (!(remanence > T(0)) || !(remanence < saturation)) return Status::invalid_rod_remanence;
+    if (has_initial_flux_density && !(std::fabs(initial_flux_density) < saturation))
+      return Status::rod_flux_density_out_of_range;
+    // p and the coefficients of the state equation must be finite numbers in this scalar.
+    const T p = shape();
+    const T gain = T(2) * p * saturation / Constants<T>::pi / (T(4) * coercivity * coercivity);
+    if (!is_finite(p) || !(p > T(0)) || !is_finite(T(1) / p) || !is_finite(gain) ||
+        !is_finite(volume / Constants<T>::vacuum_permeability))
+      return Status::non_finite_parameter;
+    return Status::ok;
+  }
+};
+
+/// What one rod's state equation and torque use at every stage, derived once from its parameters.
+template <typename T> struct HysteresisRodCoefficients {
+  Vec3<T> h_B = Vec3<T>::Zero();  //!< [A/(m T)] ê/μ0: H = h_B · B_B
+  T volume = T(0);                //!< [m^3] V: m = B V h_B
+  T coercivity = T(0);            //!< [A/m] H_c
+  T inv_shape = T(0);             //!< [A/m] 1/p
+  T gain = T(0);                  //!< [T m^3/A^3] (2 p B_s/π)/(4 H_c²)
+  T saturation = T(0);            //!< [T] B_s
+  T angle_scale = T(0);           //!< [1/T] π/(2 B_s)
+  T hold = T(0);                  //!< [T] (1 − 4ε) B_s, the largest |B| kept after a step
+
+  static HysteresisRodCoefficients from(const HysteresisRod<T>& r) noexcept {
+    HysteresisRodCoefficients k;
+    const T p = r.shape();
+    k.h_B = r.axis_B / (r.axis_B.norm() * Constants<T>::vacuum_permeability);
+    k.volume = r.volume;
+    k.coercivity = r.coercivity;
+    k.inv_shape = T(1) / p;
+    k.gain = T(2) * p * r.saturation / Constants<T>::pi / (T(4) * r.coercivity * r.coercivity);
+    k.saturation = r.saturation;
+    k.angle_scale = Constants<T>::pi / (T(2) * r.saturation);
+    k.hold = (T(1) - T(4) * Eigen::NumTraits<T>::epsilon()) * r.saturation;
+    return k;
+  }
+
+  /// dB/dt [T/s] at flux density B [T], field H [A/m] and its rate Ḣ [A/(m s)] (the state equation).
+  ATTSIM_ALWAYS_INLINE T flux_rate(T B, T H, T H_dot) const noexcept {
+    const T gap = saturation - std::fabs(B);  // B_s − |B|, >= 0 inside the domain
+    const T w = angle_scale * (gap > T(0) ? gap : T(0));
+    T sin_w, cos_w;
+    sin_cos_quarter_wave(w, sin_w, cos_w);
+    const T H_rev = H_dot >= T(0) ? H + coercivity : H - coercivity;
+    const T tan_part = B >= T(0) ? cos_w * inv_shape : -(cos_w * inv_shape);
+    const T q = H_rev * sin_w - tan_part;
+    return gain * q * q * H_dot;
+  }
+};
+
+/// Up to Capacity rods; their flux densities B_i [T] are the model's state (one variable per rod of the
+/// capacity, so the state's size is known at compile time; rods past `count` stay at zero).
+template <typename T, int Capacity = 8> struct HysteresisRods {
+  static_assert(Capacity > 0 && Capacity <= 32, "1 to 32 rods");
+  bool enabled = false;              //!< include the rods
+  int count = 0;                     //!< [-] rods in use, 0..Capacity
+  HysteresisRod<T> rods[static_cast<std::size_t>(Capacity)];  //!< their parameters, rods[0..count)
+
+  static constexpr int capacity = Capacity;        //!< most rods a set can hold
+  static constexpr int state_size = Capacity;      //!< B_i [T], one per rod of the capacity
+  static constexpr bool magnetic = true;           //!< reads the field and its rate
+  static constexpr bool needs_rates = true;        //!< Ḣ = h_B · dB_B/dt
+  static constexpr bool conservative = false;      //!< dissipates ∮ H dB per cycle
+
+  /// Derived per-rod coefficients (prepare() fills them from rods; Simulator::init calls it).
+  HysteresisRodCoefficients<T> coefficients[static_cast<std::size_t>(Capacity)] = {};
+
+  /// Fills the coefficients from valid rods (validate() first).
+  void prepare() noexcept {
+    for (int i = 0; i < Capacity; ++i)
+      coefficients[i] = i < count ? HysteresisRodCoefficients<T>::from(rods[i]) : HysteresisRodCoefficients<T>{};
+  }
+
+  /// Σ (B_i V_i/μ0) ê_i × B_B [N m] and dB_i/dt into dB [T/s].
+  Vec3<T> torque(const TorqueContext<T>& c, const T* B, T* dB) const noexcept {
+    T t0 = T(0), t1 = T(0), t2 = T(0);
+    const int n = count;
+    for (int i = 0; i < n; ++i) {
+      const HysteresisRodCoefficients<T>& k = coefficients[i];
+      const T H = k.h_B.dot(c.B_B);
+      const T H_dot = k.h_B.dot(c.dB_B_dt);
+      dB[i] = k.flux_rate(B[i], H, H_dot);
+      const T s = B[i] * k.volume;  // m = s h_B
+      t0 += s * (k.h_B(1) * c.B_B(2) - k.h_B(2) * c.B_B(1));
+      t1 += s * (k.h_B(2) * c.B_B(0) - k.h_B(0) * c.B_B(2));
+      t2 += s * (k.h_B(0) * c.B_B(1) - k.h_B(1) * c.B_B(0));
+    }
+    for (int i = n; i < Capacity; ++i) dB[i] = T(0);
+    return Vec3<T>(t0, t1, t2);
+  }
+
+  /// B_i(0): the given initial flux density, else the limb of the initial sign of Ḣ at the initial H
+  /// (ascending when Ḣ >= 0).
+  void initial_state(const TorqueContext<T>& c, T* B) const noexcept {
+    for (int i = 0; i < Capacity; ++i) B[i] = T(0);
+    for (int i = 0; i < count; ++i) {
+      const HysteresisRod<T>& r = rods[i];
+      if (r.has_initial_flux_density) {
+        B[i] = r.initial_flux_density;
+      } else {
+        const T H = coefficients[i].h_B.dot(c.B_B);
+        const T H_dot = coefficients[i].h_B.dot(c.dB_B_dt);
+        B[i] = r.limb(H, H_dot >= T(0));
+      }
+      if (B[i] > coefficients[i].hold) B[i] = coefficients[i].hold;
+      if (B[i] < -coefficients[i].hold) B[i] = -coefficients[i].hold;
+    }
+  }
+
+  /// Holds every |B_i| at or below (1 − 4ε) B_s; bit i set when rod i was held.
+  std::uint32_t constrain(T* B) const noexcept {
+    std::uint32_t held = 0;
+    for (int i = 0; i < count; ++i) {
+      const T hold = coefficients[i].hold;
+      if (B[i] > hold) {
+        B[i] = hold;
+        held |= 1u << i;
+      } else if (B[i] < -hold) {
+        B[i] = -hold;
+        held |= 1u << i;
+      }
+    }
+    return held;
+  }
+
+  /// Largest |ΔH|/H_c a step dt [s] makes at context c (rates filled): keep it well below 1.
+  T max_step_ratio(const TorqueContext<T>& c, T dt) const noexcept {
+    T worst = T(0);
+    for (int i = 0; i < count; ++i) {
+      const T r = std::fabs(coefficients[i].h_B.dot(c.dB_B_dt)) * dt / coefficients[i].coercivity;
+      worst = r > worst ? r : worst;
+    }
+    return worst;
+  }
+
+  Status validate() const noexcept {
+    if (count < 0 || count > Capacity) return Status::too_many_rods;
+    for (int i = 0; i < count; ++i) {
+      const Status s = rods[i].validate();
+      if (s != Status::ok) return s;
+    }
+    return Status::ok;
+  }
+};
+
+}  // namespace attsim
