@@ -6,6 +6,7 @@
 #pragma once
 
 #include "attsim/core/constants.hpp"
+#include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "default_satellite.hpp"
 
@@ -51,6 +52,53 @@ template <typename T> SimulatorParams<T> bench_params(TorqueMix mix) {
     p.orbit.inclination = T(inclined_case_deg) * Constants<T>::pi / T(180);
   }
   return p;
+}
+
+/// The passive-magnetic cases (PassiveMagneticModels, rod capacity 8): all four standard torques plus
+/// four hysteresis rods (two along body x, two along body y), with or without eddy-current damping.
+enum class PassiveMix {
+  rods4,           //!< all four torques and four rods, equatorial orbit
+  rods4_eddy,      //!< the same with eddy-current damping
+  rods4_inclined,  //!< all four torques and four rods on the 51.6° orbit (the field rotates in O)
+};
+
+constexpr const char* passive_mix_name(PassiveMix mix) noexcept {
+  switch (mix) {
+    case PassiveMix::rods4: return "rods4";
+    case PassiveMix::rods4_eddy: return "rods4_eddy";
+    case PassiveMix::rods4_inclined: return "rods4_inclined";
+  }
+  return "?";
+}
+
+/// Four rods of 1 mm diameter and 95 mm length (V = 7.46e-8 m³) with the first material of Gerhardt &
+/// Palo 2016, Table 2 (H_c 1.59 A/m, B_r 0.35 T, B_s 0.73 T): two along body x, two along body y.
+template <typename T> HysteresisRods<T> bench_rods() {
+  HysteresisRods<T> r;
+  r.enabled = true;
+  r.count = 4;
+  for (int i = 0; i < 4; ++i) {
+    HysteresisRod<T>& rod = r.rods[i];
+    rod.axis_B = i < 2 ? Vec3<T>(T(1), T(0), T(0)) : Vec3<T>(T(0), T(1), T(0));
+    rod.volume = T(7.46e-8);
+    rod.coercivity = T(1.59);
+    rod.remanence = T(0.35);
+    rod.saturation = T(0.73);
+  }
+  return r;
+}
+
+/// Eddy-current damping of the passive case with eddy currents: M = m I, m = 1e-3 S m^4.
+template <typename T> EddyCurrentDamping<T> bench_eddy(PassiveMix mix) {
+  EddyCurrentDamping<T> e;
+  e.enabled = mix == PassiveMix::rods4_eddy;
+  e.set_isotropic(T(1e-3));
+  return e;
+}
+
+/// The standard parameters of a passive case (the default satellite, all four torques).
+template <typename T> SimulatorParams<T> passive_params(PassiveMix mix) {
+  return bench_params<T>(mix == PassiveMix::rods4_inclined ? TorqueMix::all_inclined : TorqueMix::all);
 }
 
 }  // namespace attsim::host::bench

@@ -3,12 +3,14 @@ set(firmware_tests
   core/status_test
   math/quaternion_test
   math/angles_test
+  math/quarter_wave_test
   orbit/circular_orbit_test
   field/dipole_field_test
   torques/gravity_gradient_test
   torques/permanent_dipole_test
   torques/induced_magnetization_test
   torques/aerodynamic_drag_test
+  torques/hysteresis_rods_test
   dynamics/jacobi_integral_test
   integrators/rk4_order_test
   sim/simulator_params_test

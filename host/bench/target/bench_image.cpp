@@ -1,7 +1,8 @@
 // bench_image.cpp — the bare-metal benchmark image: intervals of work between marks, for the qemu plugin.
 //
 // Built for Cortex-M4F in float and Cortex-M7 in double (ATTSIM_BENCH_SCALAR, host/bench/target). For
-// every case of host/bench/bench_cases.hpp it initialises a simulator, takes a few warm-up steps, then
+// every case of host/bench/bench_cases.hpp (standard and passive-magnetic) it initialises a simulator, takes
+// a few warm-up steps, then
 // brackets `steps` steps of Simulator::step (one call of step(steps)) and `steps` right-hand-side
 // evaluations between calls of attsim_bench_mark(). The plugin (insn_count_plugin.c) records the
 // instruction counter at each mark; this image prints, over semihosting, what each interval held:
@@ -20,6 +21,7 @@
 #endif
 
 using Scalar = ATTSIM_BENCH_SCALAR;
+using attsim::host::bench::PassiveMix;
 using attsim::host::bench::TorqueMix;
 
 extern "C" {
@@ -66,31 +68,44 @@ void report(unsigned first, const char* kind, const char* name, std::uint32_t re
 }
 
 attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
+attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar>> passive;  //!< the same for the passive cases
 
-/// Counts the step and the right-hand side of one case; false when a step failed.
-bool run_case(TorqueMix mix) {
-  if (sim.init(attsim::host::bench::bench_params<Scalar>(mix)) != attsim::Status::ok) return false;
-  if (sim.step(warmup_steps) != attsim::Status::ok) return false;
+/// Counts the step and the right-hand side of simulator s (initialised) as case `name`; false when a
+/// step failed.
+template <typename Sim> bool count_case(Sim& s, const char* name) {
+  if (s.step(warmup_steps) != attsim::Status::ok) return false;
 
   unsigned first = next_mark;
   mark();
-  const attsim::Status s = sim.step(counted_steps);
+  const attsim::Status st = s.step(counted_steps);
   mark();
-  report(first, "step", attsim::host::bench::mix_name(mix), counted_steps);
+  report(first, "step", name, counted_steps);
 
   // The right-hand side alone, at the current state: what one of the four RK stages costs.
-  const attsim::StateVector<Scalar> x = sim.state();
-  attsim::StateVector<Scalar> dxdt;
-  const Scalar t = sim.time();
+  const typename Sim::State x = s.state();
+  typename Sim::State dxdt;
+  const Scalar t = s.time();
   first = next_mark;
   mark();
   for (std::uint32_t i = 0; i < counted_steps; ++i) {
-    sim.dynamics()(x, dxdt, t);
+    s.dynamics()(x, dxdt, t);
     __asm__ volatile("" : : "r"(&dxdt), "r"(&x) : "memory");  // each evaluation is kept and redone
   }
   mark();
-  report(first, "rhs", attsim::host::bench::mix_name(mix), counted_steps);
-  return s == attsim::Status::ok;
+  report(first, "rhs", name, counted_steps);
+  return st == attsim::Status::ok;
+}
+
+bool run_case(TorqueMix mix) {
+  if (sim.init(attsim::host::bench::bench_params<Scalar>(mix)) != attsim::Status::ok) return false;
+  return count_case(sim, attsim::host::bench::mix_name(mix));
+}
+
+bool run_passive_case(PassiveMix mix) {
+  using namespace attsim::host::bench;
+  if (passive.init(passive_params<Scalar>(mix), bench_rods<Scalar>(), bench_eddy<Scalar>(mix)) != attsim::Status::ok)
+    return false;
+  return count_case(passive, passive_mix_name(mix));
 }
 
 }  // namespace
@@ -105,6 +120,9 @@ int main() {
   for (TorqueMix mix : {TorqueMix::none, TorqueMix::gg, TorqueMix::magnet, TorqueMix::shell, TorqueMix::aero,
                         TorqueMix::all, TorqueMix::all_inclined}) {
     ok = run_case(mix) && ok;
+  }
+  for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined}) {
+    ok = run_passive_case(mix) && ok;
   }
   semihosting_write0(ok ? "attsim bench image: done\n" : "attsim bench image: a step failed\n");
   return ok ? 0 : 1;

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "attsim/core/finite.hpp"
+#include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 
@@ -24,7 +25,7 @@ template <typename T> struct EddyCurrentDamping {
   static constexpr bool needs_rates = true;    //!< reads dB_B/dt
   static constexpr bool conservative = false;  //!< dissipates kinetic energy
 
-  Vec3<T> torque(const TorqueContext<T>& c) const noexcept { return c.B_B.cross(M * c.dB_B_dt); }
+  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c) const noexcept { return c.B_B.cross(M * c.dB_B_dt); }
 
   /// Sets M = m I, m [S m^4] (enables nothing).
   void set_isotropic(T m) noexcept { M = m * Mat3<T>::Identity(); }

@@ -9,12 +9,14 @@
 //   moment      m = (B V/μ0) ê [A m^2],  torque m × B_B [N m]
 // (Flatley & Henretty 1995; Gerhardt & Palo, SSC 2010, eqs. 20–21.) The bracket is 0 on the opposite
 // limb (just after a reversal of Ḣ) and 1 on the active one, which gives the minor loops.
-// Evaluation: with w = π (B_s − |B|)/(2 B_s) in [0, π/2], cos(π B/(2 B_s)) = sin w and
-// tan(π B/(2 B_s)) = sgn(B) cos w / sin w, so
-//   dB/dt = (2 p B_s/π)/(4 H_c²) · ((H + sgn(Ḣ) H_c) sin w − sgn(B) cos w/p)² · Ḣ,
-// a polynomial in sin w and cos w (math/quarter_wave.hpp): no division and no library call per stage,
-// and finite at |B| = B_s. The ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep
-// |ΔH| per step well below H_c (max_step_ratio()).
+// Evaluation: with u = π B/(2 B_s) in (−π/2, π/2), cos²u (H − H_opp)² = (H_rev cos u − sin u/p)² with
+// H_rev = H + sgn(Ḣ) H_c, so
+//   dB/dt = (2 p B_s/π)/(4 H_c²) · (H_rev cos u − sin u/p)² · Ḣ,
+// with sin u and cos u from their series (math/quarter_wave.hpp): no division, no library call and no
+// branch on B per stage, and finite (the model's own continuation) even where a stage overshoots B_s.
+// Near |B| = B_s the term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
+// ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep |ΔH| per step well below
+// H_c (max_step_ratio()).
 // B stays strictly inside (−B_s, B_s): after each step constrain() holds it at ±(1 − 4ε) B_s and says so.
 #pragma once
 
@@ -23,6 +25,7 @@
 
 #include "attsim/core/constants.hpp"
 #include "attsim/core/finite.hpp"
+#include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
 #include "attsim/math/quarter_wave.hpp"
@@ -78,8 +81,7 @@ template <typename T> struct HysteresisRodCoefficients {
   T coercivity = T(0);            //!< [A/m] H_c
   T inv_shape = T(0);             //!< [A/m] 1/p
   T gain = T(0);                  //!< [T m^3/A^3] (2 p B_s/π)/(4 H_c²)
-  T saturation = T(0);            //!< [T] B_s
-  T angle_scale = T(0);           //!< [1/T] π/(2 B_s)
+  T angle_scale = T(0);           //!< [1/T] π/(2 B_s): u = angle_scale B
   T hold = T(0);                  //!< [T] (1 − 4ε) B_s, the largest |B| kept after a step
 
   static HysteresisRodCoefficients from(const HysteresisRod<T>& r) noexcept {
@@ -90,7 +92,6 @@ template <typename T> struct HysteresisRodCoefficients {
     k.coercivity = r.coercivity;
     k.inv_shape = T(1) / p;
     k.gain = T(2) * p * r.saturation / Constants<T>::pi / (T(4) * r.coercivity * r.coercivity);
-    k.saturation = r.saturation;
     k.angle_scale = Constants<T>::pi / (T(2) * r.saturation);
     k.hold = (T(1) - T(4) * Eigen::NumTraits<T>::epsilon()) * r.saturation;
     return k;
@@ -98,14 +99,11 @@ template <typename T> struct HysteresisRodCoefficients {
 
   /// dB/dt [T/s] at flux density B [T], field H [A/m] and its rate Ḣ [A/(m s)] (the state equation).
   ATTSIM_ALWAYS_INLINE T flux_rate(T B, T H, T H_dot) const noexcept {
-    const T gap = saturation - std::fabs(B);  // B_s − |B|, >= 0 inside the domain
-    const T w = angle_scale * (gap > T(0) ? gap : T(0));
-    T sin_w, cos_w;
-    sin_cos_quarter_wave(w, sin_w, cos_w);
+    T sin_u, cos_u;
+    sin_cos_quarter_wave(angle_scale * B, sin_u, cos_u);
     const T H_rev = H_dot >= T(0) ? H + coercivity : H - coercivity;
-    const T tan_part = B >= T(0) ? cos_w * inv_shape : -(cos_w * inv_shape);
-    const T q = H_rev * sin_w - tan_part;
-    return gain * q * q * H_dot;
+    const T q = H_rev * cos_u - sin_u * inv_shape;
+    return gain * (q * q) * H_dot;
   }
 };
 
@@ -132,22 +130,29 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
       coefficients[i] = i < count ? HysteresisRodCoefficients<T>::from(rods[i]) : HysteresisRodCoefficients<T>{};
   }
 
-  /// Σ (B_i V_i/μ0) ê_i × B_B [N m] and dB_i/dt into dB [T/s].
-  Vec3<T> torque(const TorqueContext<T>& c, const T* B, T* dB) const noexcept {
-    T t0 = T(0), t1 = T(0), t2 = T(0);
+  /// (Σ m_i) × B_B [N m] with m_i = (B_i V_i/μ0) ê_i, and dB_i/dt into dB [T/s] (zero past count).
+  /// Always inlined into the right-hand side, so that the context stays in registers.
+  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c, const T* B, T* dB) const noexcept {
+    // Read once: the stores into dB could otherwise alias them.
+    const T b0 = c.B_B(0), b1 = c.B_B(1), b2 = c.B_B(2);
+    const T d0 = c.dB_B_dt(0), d1 = c.dB_B_dt(1), d2 = c.dB_B_dt(2);
     const int n = count;
+    // A fixed-size clear (unrolled stores, no library call); the rods in use overwrite theirs.
+    Eigen::Map<Eigen::Matrix<T, Capacity, 1, Eigen::DontAlign>>(dB).setZero();
+    T m0 = T(0), m1 = T(0), m2 = T(0);  // [A m^2] total moment of the rods
     for (int i = 0; i < n; ++i) {
       const HysteresisRodCoefficients<T>& k = coefficients[i];
-      const T H = k.h_B.dot(c.B_B);
-      const T H_dot = k.h_B.dot(c.dB_B_dt);
-      dB[i] = k.flux_rate(B[i], H, H_dot);
-      const T s = B[i] * k.volume;  // m = s h_B
-      t0 += s * (k.h_B(1) * c.B_B(2) - k.h_B(2) * c.B_B(1));
-      t1 += s * (k.h_B(2) * c.B_B(0) - k.h_B(0) * c.B_B(2));
-      t2 += s * (k.h_B(0) * c.B_B(1) - k.h_B(1) * c.B_B(0));
+      const T hx = k.h_B(0), hy = k.h_B(1), hz = k.h_B(2);
+      const T Bi = B[i];
+      const T H = hx * b0 + hy * b1 + hz * b2;
+      const T H_dot = hx * d0 + hy * d1 + hz * d2;
+      const T s = Bi * k.volume;  // m_i = s h_B
+      m0 += s * hx;
+      m1 += s * hy;
+      m2 += s * hz;
+      dB[i] = k.flux_rate(Bi, H, H_dot);
     }
-    for (int i = n; i < Capacity; ++i) dB[i] = T(0);
-    return Vec3<T>(t0, t1, t2);
+    return Vec3<T>(m1 * b2 - m2 * b1, m2 * b0 - m0 * b2, m0 * b1 - m1 * b0);
   }
 
   /// B_i(0): the given initial flux density, else the limb of the initial sign of Ḣ at the initial H
