@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "attsim/core/types.hpp"
@@ -16,6 +17,11 @@
 namespace attsim::host::reference {
 
 using Real = long double;  //!< the reference's scalar
+
+// The default tolerance 1e-16 and its self-check at 1e-18 need at least the x87 format's 64-bit mantissa
+// (eps 1.1e-19); where long double is narrower (it is double on armhf and with MSVC), refuse to build.
+static_assert(std::numeric_limits<Real>::digits >= 64,
+              "attsim reference: long double must have a 64-bit (or wider) mantissa, as on x86-64 Linux");
 
 /// Tolerances and limits of a reference run.
 struct ReferenceOptions {
