@@ -1,15 +1,45 @@
 // atomic_file.cpp — see atomic_file.hpp.
 #include "cli/atomic_file.hpp"
 
+#include <atomic>
 #include <cerrno>
-#include <cstdlib>
+#include <chrono>
+#include <cstdint>
 #include <cstring>
-#include <vector>
 
-#include <sys/stat.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace attsim::cli {
+namespace {
+
+/// Attempts at a fresh temporary name before giving up (each fails only if the name exists).
+constexpr int kNameAttempts = 100;
+
+/// splitmix64: spreads a counter over 64 bits, so that successive names differ in every character.
+std::uint64_t mix(std::uint64_t x) noexcept {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+/// Six characters from [A-Za-z0-9], different for every call in this process and likely across
+/// processes (the process id and the clock are mixed in; a clash is retried by the caller).
+std::string unique_suffix() {
+  static std::atomic<std::uint64_t> counter{0};
+  const auto now = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  std::uint64_t x = mix(now ^ (static_cast<std::uint64_t>(getpid()) << 40) ^ mix(counter.fetch_add(1)));
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  std::string s(6, 'x');
+  for (char& c : s) {
+    c = kAlphabet[x % 62];
+    x /= 62;
+  }
+  return s;
+}
+
+}  // namespace
 
 AtomicFile::~AtomicFile() { discard(); }
 
@@ -23,18 +53,19 @@ bool AtomicFile::open(const std::string& path) {
     error_ = path + ": not a file name";
     return false;
   }
-  std::string templ = dir + "." + base + ".partial-XXXXXX";
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  const int fd = mkstemp(buf.data());
+  // O_EXCL makes the name this call's alone; mode 0666 gets the process's umask from the kernel, so
+  // the file ends with the permissions an ordinary create would give it, set on the file itself.
+  int fd = -1;
+  for (int attempt = 0; attempt < kNameAttempts && fd < 0; ++attempt) {
+    tmp_ = dir + "." + base + ".partial-" + unique_suffix();
+    fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
   if (fd < 0) {
     error_ = path + ": cannot create a file there (" + std::strerror(errno) + ")";
+    tmp_.clear();
     return false;
   }
-  tmp_ = buf.data();
-  const mode_t mask = umask(0);  // mkstemp makes the file 0600; give it the usual 0666 & ~umask
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
   f_ = fdopen(fd, "w");
   if (!f_) {
     error_ = path + ": " + std::strerror(errno);

@@ -1,9 +1,11 @@
 // atomic_file.hpp — an output file that appears complete or not at all.
 //
-// Writes go to a hidden temporary file in the target's directory; commit() flushes, closes and renames
+// Writes go to a hidden temporary file in the target's directory, `.NAME.partial-XXXXXX` with a name of
+// its own (created exclusively, so concurrent runs never share one); commit() flushes, closes and renames
 // it into place (rename is atomic within a file system). If commit() is never reached — an error, an
-// exception — the destructor removes the temporary, so no half-written file is ever left under the
-// target's name.
+// exception, an interrupt (interrupt.hpp) — the destructor removes the temporary, so no half-written
+// file is ever left under the target's name. The file gets the permissions a plain create would give it
+// (0666 less the umask).
 #pragma once
 
 #include <cstdio>
