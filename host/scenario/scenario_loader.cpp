@@ -23,13 +23,11 @@
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
 #include "scenario/params_cast.hpp"
+#include "scenario/run_limits.hpp"
 #include "status_message.hpp"
 
 namespace attsim::host {
 namespace {
-
-/// Most steps a scenario may ask for (about 3 years at 10 Hz); more is surely a mistake.
-constexpr double kMaxSteps = 1e12;
 
 /// Relative slack when checking that a ratio of times is a whole number.
 constexpr double kWholeSlack = 1e-9;
@@ -447,11 +445,13 @@ void read_run(Context& ctx, TableReader& root, Scenario& sc) {
   }
 }
 
-/// Whole-number ratio a / b (b > 0), or fails naming key.
-std::uint64_t whole_ratio(const Context& ctx, double a, double b, const std::string& key, const std::string& what) {
+/// Whole-number ratio a / b (b > 0) of at most max_run_steps(scalar), or fails naming key.
+std::uint64_t whole_ratio(const Context& ctx, double a, double b, Scalar scalar, const std::string& key,
+                          const std::string& what) {
   const double r = a / b;
-  if (!(r <= kMaxSteps)) {
-    ctx.fail_key(key, what + " gives " + format_number(r) + " steps, more than the limit " + format_number(kMaxSteps));
+  if (!(r <= static_cast<double>(max_run_steps(scalar)))) {
+    ctx.fail_key(key, what + " gives " + format_number(r) + " steps, more than a " + scalar_name(scalar) +
+                          " run can take: " + run_limit_reason(scalar) + "; shorten run.duration or lengthen run.step");
   }
   const double n = std::round(r);
   if (!(n >= 1.0) || std::fabs(r - n) > kWholeSlack * n) {
@@ -466,9 +466,9 @@ void check_run(const Context& ctx, const Scenario& sc) {
   if (!(sc.run.output_every > 0.0)) {
     ctx.fail_key("run.output_every", "must be > 0 [s], got " + format_number(sc.run.output_every));
   }
-  whole_ratio(ctx, sc.run.output_every, step, "run.output_every", "output_every / step");
-  whole_ratio(ctx, sc.run.duration, step, "run.duration", "duration / step");
-  whole_ratio(ctx, sc.run.duration, sc.run.output_every, "run.duration", "duration / output_every");
+  whole_ratio(ctx, sc.run.output_every, step, sc.run.scalar, "run.output_every", "output_every / step");
+  whole_ratio(ctx, sc.run.duration, step, sc.run.scalar, "run.duration", "duration / step");
+  whole_ratio(ctx, sc.run.duration, sc.run.output_every, sc.run.scalar, "run.duration", "duration / output_every");
 }
 
 void validate_with_firmware(const Context& ctx, const Scenario& sc) {
