@@ -2,7 +2,9 @@
 //
 // The firmware RK4 in double and in float against the reference over the scenario: a table (or one
 // JSON object) of the error figures, out/compare.csv (errors vs time) and out/compare.png. Exit status
-// 2 when the double run's max attitude error exceeds --tolerance, 1 on bad input or a failed run.
+// 2 when the double run's max attitude error exceeds --tolerance, 1 on bad input or a failed run, 130/143
+// on SIGINT/SIGTERM. Each file is written whole through a temporary of its own, so runs at once into one
+// --out-dir each leave complete files (the last to finish wins, file by file); give each its own.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,9 +13,11 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/comparison.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
+#include "scenario/run_limits.hpp"
 #include "status_message.hpp"
 
 namespace attsim::cli {
@@ -109,9 +113,16 @@ void run_compare(const CompareOptions& o) {
     fail("compare", "--reference-tolerance must lie in [1e-18, 1e-6]");
   }
   const host::Scenario s = load_scenario_or_fail("compare", o.scenario);
+  if (host::total_steps(s) > host::max_run_steps<float>()) {
+    fail("compare", s.source + ": key 'run.duration': run.duration / run.step gives " +
+                        std::to_string(host::total_steps(s)) + " steps, and compare runs the firmware in float too, "
+                        "which takes at most " + host::run_limit_reason(host::Scalar::float32) +
+                        "; shorten run.duration or lengthen run.step (attsim simulate runs it in double)");
+  }
   reference::ReferenceOptions ro;
   ro.tolerance = static_cast<reference::Real>(o.reference_tolerance);
   const Comparison c = compare_scenario(s, ro);
+  fail_if_interrupted("compare");
   // A double run that stops is a failure; a float run that stops is a result (its figures cover the
   // reports it reached, and its status says why it stopped).
   if (c.double_run.status != Status::ok) {
@@ -121,6 +132,7 @@ void run_compare(const CompareOptions& o) {
   std::string csv, png, note;
   write_outputs(c, o, csv, png);
   const bool plotted = o.plot && draw_plot("plot_compare.py", csv, png, note);
+  fail_if_interrupted("compare", "written: " + csv + (plotted ? " and " + png : std::string(" (no plot)")));
   const bool pass = c.double_run.max_angle_error_rad <= o.tolerance;
   if (o.json) {
     JsonObject j;

@@ -91,6 +91,7 @@ template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, co
   });
   e.wall_time_s = seconds_since(t0);
   e.status = r.status;
+  e.interrupted = r.interrupted;
   if (!e.angle_error_rad.empty()) e.rms_angle_error_rad = std::sqrt(sum_sq / static_cast<double>(e.angle_error_rad.size()));
   if (energy_ok) e.energy_relative_drift = relative_drift(energy);
   return e;
@@ -104,7 +105,7 @@ Comparison compare_scenario(const host::Scenario& s, const reference::ReferenceO
   const reference::ReferenceRun ref = checked_reference(s, options, c.reference);
   for (const reference::ReferenceSample& x : ref.samples) c.t.push_back(static_cast<double>(x.t));
   c.double_run = firmware_errors<double>(s, ref);
-  c.float_run = firmware_errors<float>(s, ref);
+  if (!c.double_run.interrupted) c.float_run = firmware_errors<float>(s, ref);
   return c;
 }
 

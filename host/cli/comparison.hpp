@@ -22,6 +22,7 @@ namespace reference = host::reference;
 /// A firmware run's errors against the reference.
 struct FirmwareErrors {
   Status status = Status::ok;                 //!< ok, or why the run stopped (errors then cover the reports done)
+  bool interrupted = false;                   //!< a signal stopped the run (interrupt.hpp)
   double max_angle_error_rad = 0;             //!< [rad] max attitude error angle
   double rms_angle_error_rad = 0;             //!< [rad] RMS of the attitude error angle over the reports
   double max_rate_error_rad_s = 0;            //!< [rad/s] max |omega_BN_B − reference|
@@ -66,7 +67,8 @@ struct Comparison {
   ReferenceCheck reference;     //!< the reference's self-check
 };
 
-/// Compares the firmware in both scalars with the reference over s.
+/// Compares the firmware in both scalars with the reference over s; after an interrupted double run
+/// the float run is not started.
 Comparison compare_scenario(const host::Scenario& s, const reference::ReferenceOptions& options = {});
 
 }  // namespace attsim::cli

@@ -1,7 +1,8 @@
 // converge_command.cpp — `attsim converge [SCENARIO] [--halvings K] [--json]`.
 //
 // The firmware RK4 at dt, dt/2, …, dt/2^K (K = 5 by default; dt the scenario's step) against the
-// reference; the observed order per halving, out/converge.csv and a log-log out/converge.png.
+// reference; the observed order per halving, out/converge.csv and a log-log out/converge.png (each
+// written whole; runs at once want their own --out-dir, as for compare).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,9 +11,11 @@
 
 #include "cli/cli_support.hpp"
 #include "cli/convergence.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
+#include "scenario/run_limits.hpp"
 #include "status_message.hpp"
 
 namespace attsim::cli {
@@ -38,13 +41,15 @@ void run_converge(const ConvergeOptions& o) {
   if (o.scalar == "float") scalar = host::Scalar::float32;
   if (o.scalar == "double") scalar = host::Scalar::float64;
   const double steps_last = static_cast<double>(host::total_steps(s)) * std::ldexp(1.0, o.halvings);
-  if (steps_last > 4e9) {
-    fail("converge", "dt/2^" + std::to_string(o.halvings) + " needs " + std::to_string(steps_last) +
-                         " steps; use fewer --halvings or a shorter run.duration");
+  if (steps_last > static_cast<double>(host::max_run_steps(scalar))) {
+    fail("converge", "dt/2^" + std::to_string(o.halvings) + " needs " + json_number(steps_last) + " steps, more than a " +
+                         host::scalar_name(scalar) + " run can take: " + host::run_limit_reason(scalar) +
+                         "; use fewer --halvings or a shorter run.duration");
   }
   reference::ReferenceOptions ro;
   ro.tolerance = static_cast<reference::Real>(o.reference_tolerance);
   const Convergence c = converge_scenario(s, o.halvings, scalar, ro);
+  fail_if_interrupted("converge");
   if (c.status != Status::ok) {
     fail("converge", "the firmware run at dt = " + json_number(c.failed_dt) + " s stopped: " +
                          host::status_message(c.status) + " (" + status_name(c.status) + ")");
@@ -63,6 +68,7 @@ void run_converge(const ConvergeOptions& o) {
   });
   std::string note;
   const bool plotted = o.plot && draw_plot("plot_converge.py", csv, png, note);
+  fail_if_interrupted("converge", "written: " + csv + (plotted ? " and " + png : std::string(" (no plot)")));
   if (o.json) {
     JsonObject j;
     j.add("scenario", s.source);

@@ -18,6 +18,10 @@ Convergence converge_scenario(const host::Scenario& s, int halvings, host::Scala
     run.params.dt = std::ldexp(s.params.dt, -k);
     const FirmwareErrors e =
         scalar == host::Scalar::float32 ? firmware_errors<float>(run, ref) : firmware_errors<double>(run, ref);
+    if (e.interrupted) {
+      c.interrupted = true;
+      return c;
+    }
     if (e.status != Status::ok) {
       c.status = e.status;
       c.failed_dt = run.params.dt;

@@ -26,6 +26,7 @@ struct Convergence {
   ReferenceCheck reference;                     //!< the reference's self-check
   Status status = Status::ok;                   //!< ok, or why a firmware run stopped
   double failed_dt = 0;                         //!< [s] the step whose run stopped
+  bool interrupted = false;                     //!< a signal stopped a run (interrupt.hpp); the rest were not run
 };
 
 /// Runs s at s.params.dt / 2^k for k = 0 … halvings in `scalar`, all against one checked reference.

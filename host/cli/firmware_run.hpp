@@ -2,22 +2,28 @@
 //
 // The run is the on-board code exactly: Simulator<T> with the scenario's parameters rounded once to T
 // (params_cast), stepped in blocks of steps_per_output(s) steps. The sink sees the simulator at report
-// k = 0, 1, …, n (time k · output_every; the simulator's own clock is t0 + ticks·dt in T).
+// k = 0, 1, …, n (time k · output_every; the simulator's own clock is t0 + ticks·dt in T). Between calls
+// to step() the run polls interrupt_signal() and stops, reporting it, when a signal asked it to.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "attsim/sim/simulator.hpp"
+#include "cli/interrupt.hpp"
 #include "scenario/params_cast.hpp"
 #include "scenario/scenario.hpp"
 
 namespace attsim::cli {
 
+/// Steps per call to Simulator::step between two polls of interrupt_signal() (well under a second).
+inline constexpr std::uint32_t kStepsPerInterruptPoll = 1u << 16;
+
 /// Outcome of a firmware run.
 struct FirmwareRunStatus {
   Status status = Status::ok;  //!< ok, or the firmware's error
-  std::uint64_t report = 0;    //!< report index at which it stopped (on error)
+  std::uint64_t report = 0;    //!< report index at which it stopped (on error or interrupt)
+  bool interrupted = false;    //!< a signal asked to stop (interrupt.hpp); status is then ok
 };
 
 /// Runs Simulator<T> over s with dt = s.params.dt; sink(k, sim) at each report k, and
@@ -35,7 +41,12 @@ FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& 
   for (std::uint64_t k = 1; k <= reports; ++k) {
     std::uint64_t left = per;
     while (left > 0) {
-      const std::uint32_t n = static_cast<std::uint32_t>(left < Simulator<T>::max_steps_per_call ? left : Simulator<T>::max_steps_per_call);
+      if (interrupt_signal() != 0) {
+        r.report = k;
+        r.interrupted = true;
+        return r;
+      }
+      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerInterruptPoll ? left : kStepsPerInterruptPoll);
       r.status = sim.step(n);
       if (r.status != Status::ok) {
         r.report = k;

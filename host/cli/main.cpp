@@ -8,6 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/interrupt.hpp"
+#include "version.hpp"
+
 namespace attsim::cli {
 void add_scenario_command(CLI::App& app);  // scenario_command.cpp
 void add_simulate_command(CLI::App& app);  // simulate_command.cpp
@@ -24,6 +27,9 @@ namespace {
 int run(int argc, char** argv) {
   CLI::App app{"attsim — attitude simulation harness: firmware RK4 runs, reference comparisons, convergence"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("attsim ") + attsim::host::version() + " (git " +
+                                        attsim::host::git_revision() + ")",
+                       "Print the version and the git revision built, and exit");
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
   });
@@ -48,6 +54,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  attsim::cli::install_interrupt_handlers();
   try {
     return run(argc, argv);
   } catch (...) {  // e.g. out of memory while the verbs are set up

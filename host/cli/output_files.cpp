@@ -6,6 +6,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/cli_support.hpp"
+#include "cli/interrupt.hpp"
 
 namespace attsim::cli {
 
@@ -21,6 +22,7 @@ void write_file_or_fail(const std::string& verb, const std::string& path, const 
   AtomicFile f;
   if (!f.open(path)) fail(verb, f.error());
   body(f.stream());
+  fail_if_interrupted(verb);  // the temporary is removed as fail() unwinds
   if (!f.commit()) fail(verb, f.error());
 }
 

@@ -10,8 +10,8 @@ namespace attsim::cli {
 /// Creates `dir` (and parents) or fails the verb naming it.
 void make_output_dir_or_fail(const std::string& verb, const std::string& dir);
 
-/// Writes `path` through an AtomicFile with `body` (which gets the stream); fails the verb on error,
-/// leaving no file under that name.
+/// Writes `path` through an AtomicFile with `body` (which gets the stream); fails the verb on error or
+/// when a signal asked to stop (interrupt.hpp), leaving no file under that name.
 void write_file_or_fail(const std::string& verb, const std::string& path, const std::function<void(std::FILE*)>& body);
 
 }  // namespace attsim::cli

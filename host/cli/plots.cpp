@@ -7,9 +7,14 @@
 #include <filesystem>
 #include <vector>
 
+#include <csignal>
+
 #include <spawn.h>
 #include <sys/wait.h>
+#include <time.h>  // nanosleep
 #include <unistd.h>  // access, STDERR_FILENO, environ (glibc declares it for C++)
+
+#include "cli/interrupt.hpp"
 
 #ifndef ATTSIM_PLOTS_DIR
 #error "ATTSIM_PLOTS_DIR must name host/plots (set by host/cli/CMakeLists.txt)"
@@ -49,11 +54,24 @@ bool draw_plot(const std::string& script, const std::string& csv, const std::str
     note = "plot skipped: cannot start " + python + " (" + std::strerror(rc) + ")";
     return false;
   }
+  // A signal that asks this process to stop is passed on to the script (which then removes its
+  // temporary), and the script is waited for, so that no temporary outlives the verb.
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  bool passed_on = false;
+  for (;;) {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid || (done < 0 && errno != EINTR)) break;
+    if (interrupt_signal() != 0 && !passed_on) {
+      kill(pid, SIGTERM);
+      passed_on = true;
+    }
+    const timespec poll{0, 20'000'000};  // 20 ms
+    nanosleep(&poll, nullptr);
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return true;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == kNoMatplotlib) {
+  if (interrupt_signal() != 0) {
+    note = "plot not drawn: interrupted by " + signal_name(interrupt_signal());
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == kNoMatplotlib) {
     note = "plot skipped: matplotlib is not available to " + python + " (Debian: apt-get install python3-matplotlib)";
   } else {
     note = "plot skipped: " + script + " failed";

@@ -10,7 +10,9 @@
 namespace attsim::cli {
 
 /// Runs host/plots/<script> with arguments (csv, png); true when png was written, else `note` says why.
-/// The script's own output goes to stderr, so stdout stays clean for --json.
+/// The script's own output goes to stderr, so stdout stays clean for --json. A SIGINT or SIGTERM that
+/// asks this process to stop (interrupt.hpp) is passed on to the script as SIGTERM, and the script is
+/// waited for; the plot then counts as not drawn unless the script had finished it.
 bool draw_plot(const std::string& script, const std::string& csv, const std::string& png, std::string& note);
 
 }  // namespace attsim::cli

@@ -67,6 +67,72 @@ attsim_cli_case(compare_without_python ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/
   OPTIONS -DENV=ATTSIM_PYTHON=/nonexistent/python3 "-DSTDERR_MATCH=plot skipped" -DONE_LINE_STDERR=ON
           -DABSENT=${work}/nopython/compare.png)
 
+# attsim_cli_scenario(<name> <run table>): short.toml with its [run] table replaced by <run table>, as
+# ${scenarios}/<name>.toml (written when the tests are configured).
+set(scenarios ${CMAKE_CURRENT_BINARY_DIR}/scenarios)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/short.toml)
+function(attsim_cli_scenario name run)
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/short.toml text)
+  string(REGEX REPLACE "\\[run\\].*$" "[run]\n${run}\n" text "${text}")
+  file(WRITE ${scenarios}/${name}.toml "${text}")
+endfunction()
+
+# The step limit is the firmware's capacity in the run's scalar (host/scenario/run_limits.hpp): with
+# step = 0.125 s (exact in binary), 2^32 - 1 steps load in double and 2^32 do not; 2^24 load in float
+# and 2^24 + 1 do not, each error naming run.duration and the reason.
+attsim_cli_scenario(double_at_limit "step = 0.125\nduration = 536870911.875\noutput_every = 0.125")
+attsim_cli_scenario(double_over_limit "step = 0.125\nduration = 536870912.0\noutput_every = 0.125")
+attsim_cli_scenario(float_at_limit "step = 0.125\nduration = 2097152.0\noutput_every = 0.125\nscalar = \"float\"")
+attsim_cli_scenario(float_over_limit "step = 0.125\nduration = 2097152.125\noutput_every = 0.125\nscalar = \"float\"")
+attsim_cli_scenario(double_over_float_limit "step = 0.125\nduration = 2097152.125\noutput_every = 0.125")
+attsim_cli_case(loads_double_at_step_limit ARGS scenario --check ${scenarios}/double_at_limit.toml
+  OPTIONS "-DSTDOUT_MATCH=\\[run\\]")
+attsim_cli_case(rejects_double_over_step_limit ARGS scenario --check ${scenarios}/double_over_limit.toml
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON
+          "-DSTDERR_MATCH=key 'run\\.duration': duration / step gives 4294967296 steps.*2\\^32 - 1 = 4294967295 steps.*tick counter")
+attsim_cli_case(loads_float_at_step_limit ARGS scenario --check ${scenarios}/float_at_limit.toml
+  OPTIONS "-DSTDOUT_MATCH=\\[run\\]")
+attsim_cli_case(rejects_float_over_step_limit ARGS scenario --check ${scenarios}/float_over_limit.toml
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON
+          "-DSTDERR_MATCH=key 'run\\.duration': duration / step gives 16777217 steps.*2\\^24 = 16777216 steps.*float time")
+# compare runs float as well, so it refuses more than 2^24 steps before any work, naming the key.
+attsim_cli_case(compare_rejects_over_float_step_limit ARGS compare ${scenarios}/double_over_float_limit.toml
+  --out-dir ${work}/compare_limit
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=key 'run\\.duration'.*16777217 steps.*float"
+          -DABSENT=${work}/compare_limit)
+attsim_cli_case(converge_rejects_halvings_past_float_step_limit ARGS converge ${scenarios}/float_at_limit.toml
+  --halvings 1 --out-dir ${work}/converge_limit
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=33554432 steps.*float run"
+          -DABSENT=${work}/converge_limit)
+
+# A run that loads and then fails mid-run (unstable_spin.toml): with -o, the reason, the time reached,
+# "nothing was written" and no file; on standard output, the rows written are the rows stderr states.
+attsim_cli_case(simulate_fails_mid_run_to_file ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
+  -o ${work}/mid_run/run.csv
+  OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DABSENT=${work}/mid_run/run.csv -DCLEAN_DIR=${work}/mid_run
+          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state.*nothing was written")
+attsim_cli_case(simulate_fails_mid_run_to_stdout ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
+  OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DSTDOUT_CLAIM=ON
+          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state")
+
+# SIGINT / SIGTERM in the middle of a long simulate (10^8 steps): exit 130 / 143, no file nor temporary
+# with -o, and on standard output the rows stderr states (interrupt_test.py).
+attsim_cli_scenario(long_run "step = 0.1\nduration = 1e7\noutput_every = 10.0")
+set(python /usr/bin/python3)  # the interpreter the plots use (host/cli/plots.hpp)
+add_test(NAME host_cli_interrupt
+         COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.py $<TARGET_FILE:attsim>
+                 ${scenarios}/long_run.toml ${work}/interrupt)
+
+# Two compare runs at once, into two directories and then into one: both whole, no temporary left.
+add_test(NAME host_cli_concurrent_compare
+         COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_compare_test.py $<TARGET_FILE:attsim>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/short.toml ${work}/concurrent 61)
+
+# --version: the project version and a git revision the repository has (or "unknown" outside a checkout).
+add_test(NAME host_cli_version
+         COMMAND ${CMAKE_COMMAND} -DATTSIM=$<TARGET_FILE:attsim> -DVERSION=${PROJECT_VERSION}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_version.cmake)
+
 # converge: dt, max_angle_error_rad and order lists of the right lengths.
 attsim_cli_case(converge_json ARGS converge ${CMAKE_CURRENT_SOURCE_DIR}/converge.toml --halvings 3 --json
   --no-plot --out-dir ${work}/converge

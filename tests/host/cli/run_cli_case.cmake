@@ -3,8 +3,10 @@
 #   cmake -DATTSIM=<binary> -DARGS="a;b;c" [-DEXPECT_EXIT=0|nonzero|<n>] [-DSTDERR_MATCH=<regex>]
 #         [-DSTDOUT_MATCH=<regex>] [-DONE_LINE_STDERR=ON] [-DABSENT=<files>] [-DCLEAN_DIR=<dir>]
 #         [-DJSON_KEYS="a.b;c.d"] [-DJSON_LENGTHS="dt=6;order=5"] [-DCSV=<file>] [-DCSV_HEADER=<line>]
-#         [-DCSV_ROWS=<n>] [-DSTDOUT_FILE=<file>] [-DENV="NAME=value"] -P run_cli_case.cmake
+#         [-DCSV_ROWS=<n>] [-DSTDOUT_FILE=<file>] [-DENV="NAME=value"] [-DSTDOUT_CLAIM=ON] -P run_cli_case.cmake
 # CLEAN_DIR is emptied first and must hold no leftover temporary (".*.partial-*") afterwards.
+# STDOUT_CLAIM: stderr states "standard output has the CSV header and N rows, up to t = T s", and stdout
+# has exactly that: a header, N whole rows, the last one at t = T (T compared as written).
 cmake_minimum_required(VERSION 3.20)
 
 if(CLEAN_DIR)
@@ -56,6 +58,24 @@ if(CLEAN_DIR)
 endif()
 if(STDOUT_FILE)
   file(WRITE "${STDOUT_FILE}" "${out}")
+endif()
+if(STDOUT_CLAIM)
+  if(NOT err MATCHES "standard output has the CSV header and ([0-9]+) rows?, up to t = ([^ ]+) s")
+    message(FATAL_ERROR "stderr does not say how many rows standard output has")
+  endif()
+  set(claimed_rows "${CMAKE_MATCH_1}")
+  set(claimed_t "${CMAKE_MATCH_2}")
+  string(REGEX MATCHALL "[^\n]+\n" lines "${out}")
+  list(LENGTH lines n)
+  math(EXPR rows "${n} - 1")
+  if(NOT rows EQUAL claimed_rows)
+    message(FATAL_ERROR "stderr claims ${claimed_rows} rows, standard output has ${rows} whole ones")
+  endif()
+  list(GET lines -1 last)
+  if(NOT last MATCHES "^${claimed_t},")
+    message(FATAL_ERROR "stderr claims rows up to t = ${claimed_t}, the last row is ${last}")
+  endif()
+  message(STATUS "standard output: ${rows} rows, the last at t = ${claimed_t}, as stderr says")
 endif()
 
 foreach(key IN LISTS JSON_KEYS)
