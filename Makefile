@@ -6,11 +6,20 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 demo: host                        ## the main job: the firmware against the reference, default satellite
 	./build/host/bin/attsim compare
 
-test: host                        ## everything CI checks
+# make test runs each stage through tests/ci/stage, which times it; the table and the total close the run.
+STAGE = tests/ci/stage
+TEST_STAGES = host-build:host host-tests:host-tests asan:asan fuzz-short:fuzz-short lint:lint cross:cross \
+              bench-check:bench-check
+test:                             ## everything CI checks, with the wall time of each stage
+	@rm -f build/make-test-stages.tsv
+	@for s in $(TEST_STAGES); do \
+	  $(STAGE) $${s%%:*} $(MAKE) --no-print-directory $${s#*:} || { $(STAGE) --summary; exit 1; }; \
+	done
+	@$(STAGE) --summary
+
+.PHONY: host-tests
+host-tests: host
 	ctest --preset host -j $(JOBS)
-	$(MAKE) asan fuzz-short lint
-	$(MAKE) cross
-	$(MAKE) bench-check
 
 deps:
 	./.ci/install-deps

@@ -126,7 +126,7 @@ def table(title, header, rows):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--host-build", default="build/bench", help="host build directory (ATTSIM_BUILD_BENCH=ON)")
+    ap.add_argument("--host-build", default="build/host", help="host build directory (configured with ATTSIM_BUILD_BENCH=ON)")
     ap.add_argument("--m4f-build", default="build/bench-m4f", help="Cortex-M4F image build directory")
     ap.add_argument("--m7-build", default="build/bench-m7", help="Cortex-M7 image build directory")
     ap.add_argument("--out", default="out/bench.json", help="JSON file to write")
