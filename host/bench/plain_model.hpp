@@ -4,7 +4,7 @@
 // aligned types), each torque a free-standing function that builds what it needs from the quaternion
 // itself (normalising it and forming its rotation matrix, evaluating the field with its own sin/cos),
 // Euler's equations with a division per axis, and a textbook RK4 with four named stage vectors.
-// Same equations, frames and units as the firmware (MODEL.md §2–§4; q_OB Hamilton scalar first,
+// Same equations, frames and units as the firmware (docs/model.md §2–§4; q_OB Hamilton scalar first,
 // state (q_OB, omega_BN_B)); it calls none of the firmware's dynamics or torque code.
 #pragma once
 

@@ -1,6 +1,6 @@
 // cli_support.hpp — what every `attsim` verb shares: failing with a one-line reason, loading a scenario.
 //
-// Contract 3 (DESIGN.md): exit status 0 on success, non-zero with a one-line reason on stderr
+// Contract 3 (docs/contracts.md): exit status 0 on success, non-zero with a one-line reason on stderr
 // otherwise. A verb fails by calling fail(), which prints "attsim <verb>: <reason>" and unwinds to
 // main() through CLI::RuntimeError (CLI11 prints nothing more for it).
 #pragma once

@@ -1,10 +1,10 @@
 // reference_model.hpp — the reference equations of motion: nine direction cosines + Euler, in Real.
 //
-// An independent formulation of MODEL.md §2 (the firmware integrates a quaternion): the state is the
+// An independent formulation of docs/model.md §2 (the firmware integrates a quaternion): the state is the
 // matrix a = C_OB row by row (row i = orbital axis i in body axes) and the absolute rate omega_BN_B,
 //   ȧ_i = a_i × ω_rel,   ω_rel = ω − ω0 Ŷ_B          (Poisson: vectors fixed in O, paper 1 eqs. 1.3–1.4)
 //   A ṗ = M_x − (C − B) q r,  B q̇ = M_y − (A − C) r p,  C ṙ = M_z − (B − A) p q      (Euler)
-// with the torques of reference_torques.hpp and the dipole field B_O of MODEL.md §4 at the time t.
+// with the torques of reference_torques.hpp and the dipole field B_O of docs/model.md §4 at the time t.
 // The rate is integrated scaled by rate_scale (so that every state component is of order one and one
 // tolerance fits all). Parameters come from SimulatorParams<double> as plain numbers; no firmware
 // function is called.
@@ -136,7 +136,7 @@ template <typename Real> struct ReferenceModel {
   /// True when E below is a first integral: no field torque, or a field constant in O (sin i = 0).
   bool jacobi_defined() const { return !magnetic() || std::fabs(sin_i) < Real(1e-15); }
 
-  /// The Jacobi integral E [J] of MODEL.md §5 (only the enabled torques' potentials).
+  /// The Jacobi integral E [J] of docs/model.md §5 (only the enabled torques' potentials).
   Real jacobi(const State<Real>& s, Real t) const {
     const Dcm<Real> a = dcm(s);
     const Vec<Real> w = rate(s);

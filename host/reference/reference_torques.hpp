@@ -1,4 +1,4 @@
-// reference_torques.hpp — the torques of MODEL.md §4 written out from the papers' component formulas.
+// reference_torques.hpp — the torques of docs/model.md §4 written out from the papers' component formulas.
 //
 // Written independently of firmware/ (which the reference must not call), on the direction cosines
 // a_ij = cos(body axis j, orbital axis i): row i of `a` is orbital axis i (X along the velocity, Y along

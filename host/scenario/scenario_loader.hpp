@@ -1,4 +1,4 @@
-// scenario_loader.hpp — strict reading of scenario files (TOML, contract 1 of DESIGN.md).
+// scenario_loader.hpp — strict reading of scenario files (TOML, contract 1 of docs/contracts.md).
 //
 // Strict means: an unknown key, a wrong type, a wrong array length, a missing required key, a
 // non-finite number or a value the firmware's own validation (attsim::validate) rejects is an error.

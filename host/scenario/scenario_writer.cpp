@@ -53,7 +53,7 @@ std::string scenario_to_toml(const Scenario& sc) {
   const SimulatorParams<double>& p = sc.params;
   const ScenarioForm& f = sc.form;
   std::ostringstream o;
-  o << "# attsim scenario (DESIGN.md contract 1). SI units; angles in degrees where the key says _deg.\n";
+  o << "# attsim scenario (contract 1, docs/contracts.md). SI units; angles in degrees where the key says _deg.\n";
   o << "# Every key is required unless marked optional; unknown keys are errors.\n\n";
   o << "[satellite]\n";
   o << line("inertia", vec3(p.inertia), "kg m^2: principal moments A, B, C about body x, y, z");

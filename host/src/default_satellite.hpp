@@ -1,4 +1,4 @@
-// default_satellite.hpp — the built-in default satellite (DESIGN.md's scenario example), in one place.
+// default_satellite.hpp — the built-in default satellite (the scenario example of docs/contracts.md), in one place.
 //
 // A 3U CubeSat on a 500 km circular equatorial orbit with a 0.3 A m² magnet and a permeable shell along
 // body z, gravity gradient, and drag 1 µN acting 2 cm ahead of the centre of mass; initial pitch, yaw,

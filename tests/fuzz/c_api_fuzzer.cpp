@@ -109,7 +109,7 @@ template <typename Api> typename Api::Params start_params() {
   return p;
 }
 
-/// The contract's acceptance rules (DESIGN.md, issue of the firmware core), written out independently.
+/// The contract's acceptance rules (docs/model.md §10), written out independently.
 template <typename T, typename P> bool contract_accepts(const P& p) {
   using L = long double;
   if (!finite_n(p.inertia, 3) || !finite(p.orbit_radius) || !finite(p.inclination) || !finite(p.arg_latitude0) ||

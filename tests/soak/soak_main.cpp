@@ -90,6 +90,6 @@ int main(int argc, char** argv) {
   bool ok = true;
   if (o.run_float) ok = soak_one<float>("float", o) && ok;
   if (o.run_double) ok = soak_one<double>("double", o) && ok;
-  std::printf("\nE drift: (E - E0) / |E0| of the Jacobi integral (MODEL.md section 5), a conserved quantity here.\n");
+  std::printf("\nE drift: (E - E0) / |E0| of the Jacobi integral (docs/model.md §5), a conserved quantity here.\n");
   return ok ? 0 : 1;
 }

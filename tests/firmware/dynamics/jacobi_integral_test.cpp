@@ -1,4 +1,4 @@
-// jacobi_integral_test.cpp — E of MODEL.md §5 written out in a_ij, and each torque as minus the
+// jacobi_integral_test.cpp — E of docs/model.md §5 written out in a_ij, and each torque as minus the
 // gradient of its own potential term (so a torque and its potential cannot disagree in sign).
 #include <cmath>
 

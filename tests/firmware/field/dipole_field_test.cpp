@@ -1,4 +1,4 @@
-// dipole_field_test.cpp — the centred dipole in orbital axes (MODEL.md §4) against the inertial dipole.
+// dipole_field_test.cpp — the centred dipole in orbital axes (docs/model.md §4) against the inertial dipole.
 #include <cmath>
 
 #include "attsim/field/dipole_field.hpp"

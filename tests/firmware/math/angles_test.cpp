@@ -1,4 +1,4 @@
-// angles_test.cpp — MODEL.md §1's pitch/yaw/roll table and the angle ↔ DCM ↔ quaternion round trips.
+// angles_test.cpp — docs/model.md §1's pitch/yaw/roll table and the angle ↔ DCM ↔ quaternion round trips.
 #include <cmath>
 
 #include "attsim/math/angles.hpp"

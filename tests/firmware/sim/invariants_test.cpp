@@ -1,4 +1,4 @@
-// invariants_test.cpp — first integrals of MODEL.md §5 over 10 orbits at dt = 1 s, double.
+// invariants_test.cpp — first integrals of docs/model.md §5 over 10 orbits at dt = 1 s, double.
 #include <cmath>
 
 #include "attsim/math/angles.hpp"

@@ -1,4 +1,4 @@
-// gravity_gradient_test.cpp — M_gg against 3ω0²((C−B)a32a33, (A−C)a33a31, (B−A)a31a32) (MODEL.md §4).
+// gravity_gradient_test.cpp — M_gg against 3ω0²((C−B)a32a33, (A−C)a33a31, (B−A)a31a32) (docs/model.md §4).
 #include "attsim/torques/gravity_gradient.hpp"
 #include "support/torque_fixture.hpp"
 

@@ -1,4 +1,4 @@
-// permanent_dipole_test.cpp — M = m × B_B with B_B_j = Σ_i a_ij B_O_i (MODEL.md §4), any field direction.
+// permanent_dipole_test.cpp — M = m × B_B with B_B_j = Σ_i a_ij B_O_i (docs/model.md §4), any field direction.
 #include "attsim/torques/permanent_dipole.hpp"
 #include "support/torque_fixture.hpp"
 

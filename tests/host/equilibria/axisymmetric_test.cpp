@@ -1,5 +1,5 @@
 // axisymmetric_test.cpp — paper 2 (Sarychev–Gutnik) reproduced by the numeric finder: the closed forms of
-// its quartics (14) and (19) (MODEL.md §6), the counts 16/12/8 on both sides of both astroids, the
+// its quartics (14) and (19) (docs/model.md §6), the counts 16/12/8 on both sides of both astroids, the
 // bifurcation values the paper quotes, and its sufficient conditions (27)/(30) against the second variation.
 #include <algorithm>
 #include <cmath>

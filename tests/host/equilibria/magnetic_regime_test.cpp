@@ -1,6 +1,6 @@
 // magnetic_regime_test.cpp — paper 1 (Khentov), equatorial orbit, gravity gradient with a permanent moment
-// I and a soft shell along y3 (MODEL.md §6, §8). Regime: y1 along the radius vector Z, y3 along the orbit
-// normal Y (I ∥ H), y2 along the velocity X. Its second variation (re-derived, MODEL.md §8) is diagonal:
+// I and a soft shell along y3 (docs/model.md §6, §8). Regime: y1 along the radius vector Z, y3 along the orbit
+// normal Y (I ∥ H), y2 along the velocity X. Its second variation (re-derived, docs/model.md §8) is diagonal:
 //   about y1: IH + ζ + ω0²(A3 − A2),   about y2: IH + ζ + 4ω0²(A3 − A1),   about y3: 3ω0²(A2 − A1),
 // with H = |B| and ζ = k H². So with A2 > A1 and A3 ≥ A1 the equilibrium is an energy minimum exactly when
 // IH + ζ + ω0²(A3 − A2) > 0, the condition that replaces A3 > A2 of the non-magnetic case.
@@ -36,7 +36,7 @@ Khentov khentov(double A1, double A2, double A3, double I, double k) {
   if (k != 0.0) attsim::make_shell<double>(k, attsim::Vec3<double>(0, 0, 1), s.p.shell);
   s.w2 = s.p.orbit.rate() * s.p.orbit.rate();
   const double R = s.p.orbit.radius, Rr = s.p.field.reference_radius;
-  s.H = s.p.field.equatorial * std::pow(Rr / R, 3);  // MODEL.md §4, i = 0
+  s.H = s.p.field.equatorial * std::pow(Rr / R, 3);  // docs/model.md §4, i = 0
   return s;
 }
 

@@ -1,4 +1,4 @@
-// jacobi_integral_test.cpp — the reference keeps the Jacobi integral E (MODEL.md §5) with all torques on.
+// jacobi_integral_test.cpp — the reference keeps the Jacobi integral E (docs/model.md §5) with all torques on.
 //
 // On an equatorial orbit the field is constant in the orbital frame, and E = ½ ω_relᵀ J ω_rel
 // + (3/2) ω0² Ẑ_BᵀJẐ_B − ½ ω0² Ŷ_BᵀJŶ_B − m·B − ½ BᵀKB + Q r_cp·X̂_B is a first integral of the

@@ -1,7 +1,7 @@
 // pitch_libration_test.cpp — the reference's planar pitch libration period against the closed form.
 //
 // With yaw and roll zero (C_OB = R_Y(α), body y along the orbit normal) and gravity gradient alone,
-// MODEL.md §2 and §4 give Ẑ_B = (−sin α, 0, cos α), ω_rel = (0, α̇, 0) and
+// docs/model.md §2 and §4 give Ẑ_B = (−sin α, 0, cos α), ω_rel = (0, α̇, 0) and
 //   B α̈ = M_y = 3 ω0² (A − C) a33 a31 = −(3/2) ω0² (A − C) sin 2α,
 // a pendulum in θ = 2α with Ω² = 3 ω0² (A − C) / B. Released at rest (relative to O) at α = α_m, its
 // period is T = 4 K(k) / Ω with k = sin(θ_m / 2) = sin α_m (K the complete elliptic integral of the

@@ -1,6 +1,6 @@
 // attsim/dynamics/attitude_dynamics.hpp — the right-hand side: sys(x, dxdt, t).
 //
-// State x = (q_OB, omega_BN_B) (core/types.hpp). Equations (MODEL.md §2):
+// State x = (q_OB, omega_BN_B) (core/types.hpp). Equations (docs/model.md §2):
 //   ω_rel = ω − ω0 Ŷ_B                      (omega_BO_B, relative to the orbital frame)
 //   q̇_OB = ½ q_OB ⊗ (0, ω_rel)              (kinematics; reproduces dv_B/dt = v_B × ω_rel for v fixed in O)
 //   J ω̇ = M − ω × J ω                       (Euler's equations, J = diag(A, B, C))

@@ -1,4 +1,4 @@
-// attsim/dynamics/jacobi_integral.hpp — the Jacobi integral E of MODEL.md §5 (paper 1 eq. 1.6, paper 2 eq. 4).
+// attsim/dynamics/jacobi_integral.hpp — the Jacobi integral E of docs/model.md §5 (paper 1 eq. 1.6, paper 2 eq. 4).
 //
 //   E = ½ ω_relᵀ J ω_rel − ½ ω0² Ŷ_Bᵀ J Ŷ_B + Σ (potential of each enabled torque)      [J]
 // It is conserved when the field is constant in the orbital frame (equatorial orbit) or no magnetic

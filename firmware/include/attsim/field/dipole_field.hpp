@@ -1,4 +1,4 @@
-// attsim/field/dipole_field.hpp — the centred, axis-aligned geomagnetic dipole (MODEL.md §4).
+// attsim/field/dipole_field.hpp — the centred, axis-aligned geomagnetic dipole (docs/model.md §4).
 //
 // In orbital components on a circular orbit of radius R, inclination i, argument of latitude u:
 //   B_O = B_e (R_ref / R)³ · (sin i cos u, cos i, −2 sin i sin u)      [T], axes (X, Y, Z)

@@ -1,4 +1,4 @@
-// attsim/math/angles.hpp — pitch α, yaw β, roll γ of MODEL.md §1 and their direction cosines.
+// attsim/math/angles.hpp — pitch α, yaw β, roll γ of docs/model.md §1 and their direction cosines.
 //
 // C_OB = R_Y(α) · R_Z(β) · R_X(γ) with active rotations about the orbital axes X (velocity),
 // Y (orbit normal), Z (radial, outward). Angles in radians; the order in Vec3 is (α, β, γ).
@@ -13,7 +13,7 @@
 
 namespace attsim {
 
-/// C_OB (MODEL.md's a_ij) from (pitch α, yaw β, roll γ) [rad].
+/// C_OB (the a_ij of docs/model.md §1) from (pitch α, yaw β, roll γ) [rad].
 template <typename T> inline Mat3<T> dcm_from_angles(const Vec3<T>& angles) noexcept {
   const T sa = std::sin(angles(0)), ca = std::cos(angles(0));
   const T sb = std::sin(angles(1)), cb = std::cos(angles(1));

@@ -2,7 +2,7 @@
 //
 // Conventions: q = (w, x, y, z) = w + x i + y j + z k, Hamilton product (i j = k).
 // q_OB rotates body components into orbital components: v_O = q_OB ⊗ v_B ⊗ q_OB*,
-// and dcm_from_quaternion(q_OB) = C_OB with v_O = C_OB v_B (C_OB is MODEL.md's matrix a).
+// and dcm_from_quaternion(q_OB) = C_OB with v_O = C_OB v_B (C_OB is the matrix a of docs/model.md §1).
 #pragma once
 
 #include <cmath>

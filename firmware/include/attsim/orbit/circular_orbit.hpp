@@ -1,6 +1,6 @@
 // attsim/orbit/circular_orbit.hpp — the given ("restricted") circular orbit: ω0 and u(t).
 //
-// Frames (MODEL.md §1, §3): N inertial with N1 to the ascending node and N3 north; the orbital frame O
+// Frames (docs/model.md §1, §3): N inertial with N1 to the ascending node and N3 north; the orbital frame O
 // has X along the velocity, Y along the orbit normal r × v, Z along the radius vector (outward), and
 // rotates relative to N at ω0·Y with ω0 = sqrt(μ / R³). u(t) = u0 + ω0 t is the argument of latitude.
 #pragma once

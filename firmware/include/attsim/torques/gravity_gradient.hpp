@@ -1,4 +1,4 @@
-// attsim/torques/gravity_gradient.hpp — gravity-gradient torque (both papers, MODEL.md §4).
+// attsim/torques/gravity_gradient.hpp — gravity-gradient torque (both papers, docs/model.md §4).
 //
 //   M_gg = 3 ω0² Ẑ_B × (J Ẑ_B) = 3 ω0² ((C−B) a32 a33, (A−C) a33 a31, (B−A) a31 a32)     [N m]
 //   potential (its term of the Jacobi integral): (3/2) ω0² Ẑ_Bᵀ J Ẑ_B                     [J]

@@ -1,6 +1,6 @@
 // attsim/torques/induced_magnetization.hpp — torque of a soft (permeable) body magnetized by the field.
 //
-// Linear, demagnetization neglected (MODEL.md §4): m_ind = K B_B with K a constant symmetric
+// Linear, demagnetization neglected (docs/model.md §4): m_ind = K B_B with K a constant symmetric
 // susceptibility tensor in body axes [A m^2 / T]; a shell (or rod) along unit axis ê is K = k ê êᵀ,
 // k = (μ_r − 1) V / μ0.
 //   M = (K B_B) × B_B          [N m]      (shell: k (B·ê)(ê × B))

@@ -1,6 +1,6 @@
 // attsim/equilibria/axisymmetric.hpp — paper 2's axisymmetric satellite with drag, in its own parameters.
 //
-// Sarychev–Gutnik (MODEL.md §6): A ≠ B = C (symmetry axis body x), drag at the centre of pressure
+// Sarychev–Gutnik (docs/model.md §6): A ≠ B = C (symmetry axis body x), drag at the centre of pressure
 // r_cp = (a, b, c), h = −Q r_cp / ω0², and the two dimensionless parameters
 //   m = h1 / (A − B),   n = sqrt(h2² + h3²) / (A − B)     (n carries the sign of A − B).
 // Every equilibrium has a21 = 0 (case 1) or a31 = 0 (case 2); the sufficient stability conditions printed are

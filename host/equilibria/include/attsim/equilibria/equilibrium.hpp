@@ -1,6 +1,6 @@
 // attsim/equilibria/equilibrium.hpp — what the finder reports: each relative equilibrium and the whole set.
 //
-// Conventions: C_OB as in MODEL.md §1 (v_O = C_OB v_B, rows X̂_B, Ŷ_B, Ẑ_B); angles (pitch α, yaw β, roll γ)
+// Conventions: C_OB as in docs/model.md §1 (v_O = C_OB v_B, rows X̂_B, Ŷ_B, Ẑ_B); angles (pitch α, yaw β, roll γ)
 // of firmware/math/angles.hpp in radians; the Hessian is ∇²V of potential.hpp in body-axis rotations.
 #pragma once
 

@@ -1,6 +1,6 @@
 // attsim/equilibria/potential.hpp — the potential part of the Jacobi integral as a function on SO(3).
 //
-// At rest in the orbital frame (ω_rel = 0) the Jacobi integral E of MODEL.md §5 is its potential part
+// At rest in the orbital frame (ω_rel = 0) the Jacobi integral E of docs/model.md §5 is its potential part
 //   V(C_OB) = Σ_{i = X, Y, Z} [ l_i · u_i + ½ u_iᵀ S_i u_i ]                                   [J]
 // with u_X = X̂_B, u_Y = Ŷ_B, u_Z = Ẑ_B the rows of C_OB (the orbital axes in body components) and
 //   S_Z = 3 ω0² J                      gravity gradient, (3/2) ω0² Ẑ_Bᵀ J Ẑ_B
@@ -8,7 +8,7 @@
 //   l_Y = −b m                         permanent dipole −m · B_B
 //   l_X = Q r_cp                       drag at the centre of pressure, Q r_cp · X̂_B
 // where B_O = b Ŷ is the field on an equatorial orbit (b = B_e (R_ref/R)³ cos i, i = 0 or 180°).
-// Relative equilibria are the critical points of V (MODEL.md §6). Derivatives are taken with respect to
+// Relative equilibria are the critical points of V (docs/model.md §6). Derivatives are taken with respect to
 // a body-axis rotation φ [rad], C_OB → C_OB exp(φ^):
 //   ∇V  = Σ_i G_i × u_i,  G_i = l_i + S_i u_i                 [N m]  (minus the torque in the rotating frame)
 //   ∇²V = Σ_i [ ½(G_i u_iᵀ + u_i G_iᵀ) − (G_i · u_i) I + u_i^ᵀ S_i u_i^ ]    [J/rad²]

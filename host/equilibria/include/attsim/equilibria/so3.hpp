@@ -1,6 +1,6 @@
 // attsim/equilibria/so3.hpp — the few rotation-group tools the equilibrium finder needs.
 //
-// Conventions: rotations are direction cosine matrices C_OB (v_O = C_OB v_B, MODEL.md's a_ij).
+// Conventions: rotations are direction cosine matrices C_OB (v_O = C_OB v_B, the a_ij of docs/model.md §1).
 // A perturbation φ [rad] is a rotation of the body in its own axes: C_OB → C_OB · exp(φ^),
 // with φ^ the skew matrix of φ (φ^ v = φ × v).
 #pragma once
