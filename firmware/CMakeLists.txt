@@ -35,7 +35,23 @@ target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS
 target_compile_options(attsim_firmware PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
 
-install(TARGETS attsim_firmware EXPORT attsimTargets
+# attsim::firmware_closed_loop — the same C API over ClosedLoopModels: the standard torques plus the
+# command inputs attsim_set_command_dipole_* / _torque_* (docs/integration.md, closing a loop). Link one
+# of the two libraries, not both (they define the same C functions).
+add_library(attsim_firmware_closed_loop STATIC src/c_api.cpp src/status.cpp)
+add_library(attsim::firmware_closed_loop ALIAS attsim_firmware_closed_loop)
+set_target_properties(attsim_firmware_closed_loop PROPERTIES EXPORT_NAME firmware_closed_loop
+                      OUTPUT_NAME attsim_closed_loop)
+target_compile_features(attsim_firmware_closed_loop PUBLIC cxx_std_17)
+target_include_directories(attsim_firmware_closed_loop PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(attsim_firmware_closed_loop PUBLIC Eigen3::Eigen m)
+target_compile_definitions(attsim_firmware_closed_loop PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS} ATTSIM_C_API_CLOSED_LOOP)
+target_compile_options(attsim_firmware_closed_loop PRIVATE
+  $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
+
+install(TARGETS attsim_firmware attsim_firmware_closed_loop EXPORT attsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/attsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

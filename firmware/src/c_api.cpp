@@ -2,7 +2,9 @@
 //
 // The opaque storage holds a Slot: a magic word written by a successful init (so a zeroed or
 // never-initialised struct is reported as not_initialised) and the simulator itself, constructed in
-// place. Nothing here allocates.
+// place. Nothing here allocates. Compiled twice: as attsim::firmware over the standard models, and with
+// ATTSIM_C_API_CLOSED_LOOP as attsim::firmware_closed_loop over ClosedLoopModels, which adds the command
+// inputs (attsim_set_command_*).
 #include <cstdint>
 #include <new>
 
@@ -15,9 +17,15 @@ using attsim::Status;
 
 constexpr std::uint32_t kMagic = 0x41545453u;  // "ATTS"
 
+#if defined(ATTSIM_C_API_CLOSED_LOOP)
+template <typename T> using Sim = attsim::Simulator<T, attsim::ClosedLoopModels<T>>;
+#else
+template <typename T> using Sim = attsim::Simulator<T>;
+#endif
+
 template <typename T> struct Slot {
   std::uint32_t magic;
-  attsim::Simulator<T> sim;
+  Sim<T> sim;
 };
 
 template <typename T> struct Api;  // maps a scalar to its C types
@@ -148,6 +156,28 @@ attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f)
   return f(s->sim);
 }
 
+// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
+#if defined(ATTSIM_C_API_CLOSED_LOOP)
+// Calls f(sim, v) on an initialised simulator with the command v read from `in` (checked first).
+template <typename T, typename F> attsim_status command(typename Api<T>::Storage* storage, const T* in, F f) {
+  attsim_status st;
+  Slot<T>* s = ready<typename Api<T>::Storage, Slot<T>>(storage, st);
+  if (s == nullptr) return st;
+  if (in == nullptr) return ATTSIM_NULL_ARGUMENT;
+  return to_c(f(s->sim, vec3<T>(in)));
+}
+#define ATTSIM_DEFINE_COMMANDS(S, T)                                                                     \
+  attsim_status attsim_set_command_dipole_##S(attsim_sim_##S* sim, const T m_B[3]) {                     \
+    return command<T>(sim, m_B, [](Sim<T>& m, const attsim::Vec3<T>& v) { return m.set_command_dipole(v); }); \
+  }                                                                                                      \
+  attsim_status attsim_set_command_torque_##S(attsim_sim_##S* sim, const T tau_B[3]) {                   \
+    return command<T>(sim, tau_B, [](Sim<T>& m, const attsim::Vec3<T>& v) { return m.set_command_torque(v); }); \
+  }
+#else
+#define ATTSIM_DEFINE_COMMANDS(S, T)
+#endif
+// NOLINTEND(bugprone-macro-parentheses)
+
 // The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
 template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
   for (const attsim::Vec3<T>& v : tt.each)
@@ -173,38 +203,47 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
   attsim_status attsim_init_##S(attsim_sim_##S* sim, const attsim_params_##S* p) { return init<T>(sim, p); } \
   attsim_status attsim_step_##S(attsim_sim_##S* sim, uint32_t n) { return step<T>(sim, n); }            \
   attsim_status attsim_get_quaternion_##S(const attsim_sim_##S* sim, T q_OB[4]) {                       \
-    return read<T>(sim, q_OB, [&](const attsim::Simulator<T>& m) {                                     \
+    return read<T>(sim, q_OB, [&](const Sim<T>& m) {                                     \
       const attsim::Vec4<T> q = m.q_OB();                                                              \
       for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                      \
       return ATTSIM_OK;                                                                                \
     });                                                                                                \
   }                                                                                                    \
   attsim_status attsim_get_rate_##S(const attsim_sim_##S* sim, T omega_BN_B[3]) {                       \
-    return read<T>(sim, omega_BN_B, [&](const attsim::Simulator<T>& m) {                               \
+    return read<T>(sim, omega_BN_B, [&](const Sim<T>& m) {                               \
       copy3<T>(m.omega_BN_B(), omega_BN_B);                                                            \
       return ATTSIM_OK;                                                                                \
     });                                                                                                \
   }                                                                                                    \
   attsim_status attsim_get_angles_##S(const attsim_sim_##S* sim, T angles[3]) {                         \
-    return read<T>(sim, angles, [&](const attsim::Simulator<T>& m) {                                   \
+    return read<T>(sim, angles, [&](const Sim<T>& m) {                                   \
       copy3<T>(m.angles(), angles);                                                                    \
       return ATTSIM_OK;                                                                                \
     });                                                                                                \
   }                                                                                                    \
   attsim_status attsim_get_time_##S(const attsim_sim_##S* sim, T* t) {                                  \
-    return read<T>(sim, t, [&](const attsim::Simulator<T>& m) {                                        \
+    return read<T>(sim, t, [&](const Sim<T>& m) {                                        \
       *t = m.time();                                                                                   \
       return ATTSIM_OK;                                                                                \
     });                                                                                                \
   }                                                                                                    \
   attsim_status attsim_get_energy_##S(const attsim_sim_##S* sim, T* energy) {                           \
-    return read<T>(sim, energy, [&](const attsim::Simulator<T>& m) { return to_c(m.energy(*energy)); }); \
+    return read<T>(sim, energy, [&](const Sim<T>& m) { return to_c(m.energy(*energy)); }); \
   }                                                                                                    \
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out) {            \
-    return read<T>(sim, out, [&](const attsim::Simulator<T>& m) {                                      \
+    return read<T>(sim, out, [&](const Sim<T>& m) {                                      \
       return torques_out<T>(m.torques(), *out);                                                        \
     });                                                                                                \
-  }
+  }                                                                                                    \
+  attsim_status attsim_get_field_body_##S(const attsim_sim_##S* sim, T B_B[3]) {                        \
+    return read<T>(sim, B_B, [&](const Sim<T>& m) {                                                    \
+      const attsim::Vec3<T> b = m.field_body();                                                        \
+      if (!attsim::all_finite(b)) return ATTSIM_NON_FINITE_STATE;                                      \
+      copy3<T>(b, B_B);                                                                                \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }                                                                                                    \
+  ATTSIM_DEFINE_COMMANDS(S, T)
 
 ATTSIM_DEFINE_C_API(f, float)
 ATTSIM_DEFINE_C_API(d, double)

@@ -106,11 +106,25 @@ const char* attsim_status_name(attsim_status s);
   attsim_status attsim_get_rate_##S(const attsim_sim_##S* sim, T omega_BN_B[3]);                      \
   attsim_status attsim_get_angles_##S(const attsim_sim_##S* sim, T angles[3]);                        \
   attsim_status attsim_get_time_##S(const attsim_sim_##S* sim, T* t);                                 \
-  /* Jacobi integral [J]; ATTSIM_ENERGY_UNDEFINED on an inclined orbit with magnetic torques,        \
+  /* Jacobi integral [J]; ATTSIM_ENERGY_UNDEFINED on an inclined orbit with magnetic torques or while \
+     a command is nonzero,                                                                            \
      ATTSIM_NON_FINITE_STATE (nothing written) when it overflows at this state. */                    \
   attsim_status attsim_get_energy_##S(const attsim_sim_##S* sim, T* energy);                          \
-  /* Each torque at the current state; ATTSIM_NON_FINITE_STATE (nothing written) when one overflows. */ \
-  attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out);
+  /* Each torque at the current state; ATTSIM_NON_FINITE_STATE (nothing written) when one overflows.   \
+     In attsim::firmware_closed_loop `total` also holds the commanded torques. */                     \
+  attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out);           \
+  /* Magnetometer: the geomagnetic field B_B [T] in body axes at the current state and time           \
+     (noiseless; whether or not a magnetic torque is on). */                                          \
+  attsim_status attsim_get_field_body_##S(const attsim_sim_##S* sim, T B_B[3]);                       \
+  /* Command inputs, defined in attsim::firmware_closed_loop only (libattsim_closed_loop.a). Each is    \
+     held from the next attsim_step on until it is set again (zero-order hold) and evaluated at every \
+     RK stage: the dipole m_B [A m^2] (magnetorquers, torque m_B x B_B with the stage's field) and the \
+     external torque tau_B [N m], both in body axes. A zero command turns the input off (the steps are \
+     then exactly those of the plant without it); a non-finite one is refused with                    \
+     ATTSIM_NON_FINITE_PARAMETER and changes nothing. attsim_init clears both. While either is        \
+     nonzero attsim_get_energy returns ATTSIM_ENERGY_UNDEFINED (E is then not an integral). */         \
+  attsim_status attsim_set_command_dipole_##S(attsim_sim_##S* sim, const T m_B[3]);                   \
+  attsim_status attsim_set_command_torque_##S(attsim_sim_##S* sim, const T tau_B[3]);
 
 ATTSIM_DECLARE_C_API(f, float, 48)
 ATTSIM_DECLARE_C_API(d, double, 80)

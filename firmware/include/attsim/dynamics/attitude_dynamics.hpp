@@ -83,6 +83,16 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
     return c;
   }
 
+  /// The field B_B [T] in body axes at state x and time t, whether or not a magnetic model is on (what
+  /// an ideal magnetometer reads); the same expressions as the stage's field, so it equals c.B_B.
+  Vec3<T> field_body(const State& x, T t) const noexcept {
+    const Mat3<T> C_OB = dcm_from_quaternion<T>(x.template head<4>());
+    const Vec3<T> X_B = C_OB.row(0).transpose(), Y_B = C_OB.row(1).transpose(), Z_B = C_OB.row(2).transpose();
+    if (field.constant_in_orbit_frame()) return field.orbital(T(0))(1) * Y_B;
+    const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
+    return B_O(0) * X_B + B_O(1) * Y_B + B_O(2) * Z_B;
+  }
+
   /// True when an enabled model reads the rates (false at compile time for a set that never does).
   bool rates_needed() const noexcept {
     if constexpr (ModelSetT::may_need_rates) {

@@ -163,7 +163,27 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   /// omega_BO_B [rad/s], the rate relative to the orbital frame.
   Vec3<T> omega_BO_B() const noexcept { return sys_.relative_rate(x_, sys_.context(x_, time())); }
 
-  /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral,
+  /// The geomagnetic field B_B [T] in body axes at the current state and time (a noiseless
+  /// magnetometer), whether or not a magnetic model is on.
+  Vec3<T> field_body() const noexcept { return sys_.field_body(x_, time()); }
+
+  /// Holds the commanded dipole m_B [A m^2], body axes, from the next step on until it is changed (its
+  /// torque m_B × B_B is evaluated at every RK stage with the stage's field); zero turns it off, which
+  /// leaves exactly the steps of the plant without it. non_finite_parameter (nothing changed) when m_B
+  /// is not finite, not_initialised before init (init clears every command). Needs a set with
+  /// CommandedDipole<T> (ClosedLoopModels).
+  Status set_command_dipole(const Vec3<T>& m_B) noexcept {
+    return command<CommandedDipole<T>>(m_B);
+  }
+
+  /// Holds the commanded external torque tau_B [N m], body axes, from the next step on until changed;
+  /// zero turns it off (as set_command_dipole). Needs a set with CommandedTorque<T> (ClosedLoopModels).
+  Status set_command_torque(const Vec3<T>& tau_B) noexcept {
+    return command<CommandedTorque<T>>(tau_B);
+  }
+
+  /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral (a
+  /// non-conservative model is on, such as a nonzero command, or a magnetic one on an inclined orbit),
   /// non_finite_state (out untouched) when it overflows at this state.
   Status energy(T& out) const noexcept {
     if (!initialised_) return Status::not_initialised;
@@ -198,6 +218,12 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
 
  private:
   template <typename M> static constexpr int model_state_size_of() noexcept { return attsim::model_state_size<M>; }
+
+  template <typename M> Status command(const Vec3<T>& v) noexcept {
+    static_assert(Models::template contains<M>(), "the model set has no such command input (use ClosedLoopModels)");
+    if (!initialised_) return Status::not_initialised;
+    return sys_.torques.template get<M>().command(v);
+  }
 
   static Status validate_extras() noexcept { return Status::ok; }
   template <typename E, typename... Rest> static Status validate_extras(const E& e, const Rest&... rest) noexcept {
