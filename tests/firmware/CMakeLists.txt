@@ -36,3 +36,12 @@ set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+
+# A closed loop in C99: B-dot detumbling against the plant through attsim::firmware_closed_loop.
+add_executable(firmware_c_api_bdot_test c_api/bdot_test.c c_api/bdot_test_wrapper.cpp ../support/bdot.c
+               $<TARGET_OBJECTS:attsim_test_main>)
+target_include_directories(firmware_c_api_bdot_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(firmware_c_api_bdot_test PRIVATE attsim::firmware_closed_loop PkgConfig::CPPUTEST m)
+set_source_files_properties(c_api/bdot_test.c ../support/bdot.c TARGET_DIRECTORY firmware_c_api_bdot_test
+                            PROPERTIES COMPILE_OPTIONS "-std=c99;-Wall;-Wextra;-Wpedantic;-Werror")
+add_test(NAME firmware_c_api_bdot_test COMMAND firmware_c_api_bdot_test -v)
