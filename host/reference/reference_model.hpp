@@ -47,6 +47,8 @@ template <typename Real> struct ReferenceModel {
   Real Q = 0;                  //!< [N] drag force
   Vec<Real> r_cp{};            //!< [m] centre of pressure, body axes
   Real rate_scale = 1;         //!< [rad/s] unit of the integrated rate components
+  Vec<Real> m_command{};       //!< [A m^2] commanded dipole, body axes (held over a segment)
+  Vec<Real> tau_command{};     //!< [N m] commanded external torque, body axes
 
   /// The model of simulator parameters p (units as in SimulatorParams: SI, radians).
   static ReferenceModel from_params(const SimulatorParams<double>& p) {
@@ -93,7 +95,11 @@ template <typename Real> struct ReferenceModel {
   Vec<Real> rate(const State<Real>& s) const { return {s[9] * rate_scale, s[10] * rate_scale, s[11] * rate_scale}; }
 
   /// Whether a field-dependent torque is on.
-  bool magnetic() const { return magnet || shell; }
+  bool magnetic() const { return magnet || shell || commanded_dipole(); }
+
+  /// Whether a nonzero dipole or torque is commanded.
+  bool commanded_dipole() const { return m_command[0] != 0 || m_command[1] != 0 || m_command[2] != 0; }
+  bool commanded_torque() const { return tau_command[0] != 0 || tau_command[1] != 0 || tau_command[2] != 0; }
 
   /// B_O [T] at time t: B_e (R_ref/R)³ (sin i cos u, cos i, −2 sin i sin u), u = u0 + ω0 t.
   Vec<Real> field_orbital(Real t) const {
@@ -113,7 +119,9 @@ template <typename Real> struct ReferenceModel {
       const Vec<Real> B = to_body<Real>(a, field_orbital(t));
       if (magnet) add(dipole_torque<Real>(m, B));
       if (shell) add(induced_torque<Real>(K, B));
+      if (commanded_dipole()) add(dipole_torque<Real>(m_command, B));
     }
+    add(tau_command);
     return M;
   }
 
@@ -133,8 +141,12 @@ template <typename Real> struct ReferenceModel {
     ds[11] = (M[2] - (J[1] - J[0]) * w[0] * w[1]) / (J[2] * rate_scale);
   }
 
-  /// True when E below is a first integral: no field torque, or a field constant in O (sin i = 0).
-  bool jacobi_defined() const { return !magnetic() || std::fabs(sin_i) < Real(1e-15); }
+  /// True when E below is a first integral: no command, and no field torque or a field constant in O
+  /// (sin i = 0).
+  bool jacobi_defined() const {
+    if (commanded_dipole() || commanded_torque()) return false;  // the commands are inputs
+    return !magnetic() || std::fabs(sin_i) < Real(1e-15);
+  }
 
   /// The Jacobi integral E [J] of docs/model.md §5 (only the enabled torques' potentials).
   Real jacobi(const State<Real>& s, Real t) const {

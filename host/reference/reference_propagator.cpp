@@ -37,7 +37,72 @@ ReferenceSample sample_of(const ReferenceModel<Real>& m, const StateR& s, Real t
   return r;
 }
 
+/// Advances s from t_from to t_to (> t_from) under model m, sampling at the times of [k, end) that are
+/// in (t_from, t_to]; returns the index of the first time not sampled.
+std::size_t advance(const ReferenceModel<Real>& m, StateR& s, Real t_from, Real t_to, const std::vector<Real>& times,
+                    std::size_t k, const ReferenceOptions& options, ReferenceRun& run) {
+  std::vector<Real> t_obs{t_from};
+  std::vector<bool> reported{false};
+  for (; k < times.size() && times[k] <= t_to; ++k) {
+    if (times[k] <= t_from) continue;  // only where t_from is a report time already sampled
+    t_obs.push_back(times[k]);
+    reported.push_back(true);
+  }
+  if (t_obs.back() < t_to) {
+    t_obs.push_back(t_to);
+    reported.push_back(false);
+  }
+  CountingSystem sys{&m, &run.evaluations};
+  Controlled stepper{ErrorChecker(options.tolerance, options.tolerance)};
+  std::size_t i = 0;
+  run.steps += odeint::integrate_times(stepper, sys, s, t_obs.begin(), t_obs.end(), options.initial_step,
+                                       [&](const StateR& x, Real t) {
+                                         if (reported[i++]) run.samples.push_back(sample_of(m, x, t));
+                                       });
+  return k;
+}
+
+void finish(ReferenceRun& run) {
+  for (const ReferenceSample& r : run.samples) {
+    Dcm<Real> a{};
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) a[i][j] = r.C_OB(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+    const Real e = orthonormality_error(a);
+    if (e > run.max_orthonormality_error) run.max_orthonormality_error = e;
+  }
+}
+
 }  // namespace
+
+ReferenceRun propagate_reference_commanded(const SimulatorParams<double>& p, const std::vector<ReferenceCommand>& commands,
+                                           const std::vector<Real>& times, const ReferenceOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  ReferenceRun run;
+  run.energy_defined = false;  // commands are inputs: E is not an integral of the run as a whole
+  run.samples.reserve(times.size());
+  StateR s = model.initial_state(p);
+  std::size_t k = 0;
+  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  const Real t_last = times.empty() ? Real(0) : times.back();
+  Real t = 0;
+  for (std::size_t c = 0; c <= commands.size() && t < t_last; ++c) {
+    // Segment c: from t (the previous command's time, or 0) to the next command's time, or the end.
+    const Real t_to = c < commands.size() ? (commands[c].t < t_last ? commands[c].t : t_last) : t_last;
+    if (t_to > t) k = advance(model, s, t, t_to, times, k, options, run);
+    t = t_to > t ? t_to : t;
+    if (c < commands.size()) {
+      for (std::size_t i = 0; i < 3; ++i) {
+        const Eigen::Index e = static_cast<Eigen::Index>(i);
+        model.m_command[i] = commands[c].m_B(e);
+        model.tau_command[i] = commands[c].tau_B(e);
+      }
+    }
+  }
+  finish(run);
+  run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
 
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
@@ -67,13 +132,7 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
                                           run.samples.push_back(sample_of(model, x, t));
                                         });
   }
-  for (const ReferenceSample& r : run.samples) {
-    Dcm<Real> a{};
-    for (std::size_t i = 0; i < 3; ++i)
-      for (std::size_t j = 0; j < 3; ++j) a[i][j] = r.C_OB(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-    const Real e = orthonormality_error(a);
-    if (e > run.max_orthonormality_error) run.max_orthonormality_error = e;
-  }
+  finish(run);
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

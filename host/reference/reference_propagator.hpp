@@ -47,6 +47,19 @@ struct ReferenceRun {
   double wall_time_s = 0;                //!< [s] wall-clock time of the integration
 };
 
+/// A command of a closed loop, held from time t on until the next one (zero-order hold).
+struct ReferenceCommand {
+  Real t = 0;                            //!< [s] when it takes effect
+  Vec3<Real> m_B = Vec3<Real>::Zero();   //!< [A m^2] commanded dipole, body axes (torque m_B × B_B)
+  Vec3<Real> tau_B = Vec3<Real>::Zero(); //!< [N m] commanded external torque, body axes
+};
+
+/// The reference model of p driven by piecewise-constant commands (ascending t, >= 0; none before the
+/// first): the integration restarts at each command's time from the state reached there, so no step
+/// straddles a change. Sampled at `times` (ascending, >= 0, [s]) as propagate_reference.
+ReferenceRun propagate_reference_commanded(const SimulatorParams<double>& p, const std::vector<ReferenceCommand>& commands,
+                                           const std::vector<Real>& times, const ReferenceOptions& options = {});
+
 /// Integrates the reference model of p from t = 0 (p.t0 is ignored) and samples it at `times`
 /// (ascending, >= 0, [s]).
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,

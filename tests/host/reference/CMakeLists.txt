@@ -5,3 +5,5 @@ attsim_add_test(host_reference_jacobi_integral_test jacobi_integral_test.cpp LIB
 attsim_add_test(host_reference_firmware_agreement_test firmware_agreement_test.cpp LIBS attsim_host_cli)
 target_compile_definitions(host_reference_firmware_agreement_test PRIVATE
   ATTSIM_AGREEMENT_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+attsim_add_test(host_reference_closed_loop_agreement_test closed_loop_agreement_test.cpp
+                ${PROJECT_SOURCE_DIR}/tests/support/bdot.c LIBS attsim_host_reference)
