@@ -45,8 +45,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 # The firmware as the targets get it, plus what the budgets need: one section per function (so the
 # linker keeps only what is used), GCC's stack usage and call graph (.su, .ci next to the objects), and
 # a hard bound on every frame.
-target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sections -fstack-usage
-                       -fcallgraph-info=su -Wstack-usage=${ATTSIM_CROSS_FRAME_LIMIT})
+foreach(lib attsim_firmware attsim_firmware_closed_loop)
+  target_compile_options(${lib} PRIVATE -ffunction-sections -fdata-sections -fstack-usage
+                         -fcallgraph-info=su -Wstack-usage=${ATTSIM_CROSS_FRAME_LIMIT})
+endforeach()
 set(firmware_objects_dir ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware.dir)
 
 # The golden vectors come from the host build of the same sources: the generator is brought up to date
@@ -152,3 +154,49 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
            COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DOUTPUT=${output} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
   set_tests_properties(cross_golden_${scalar} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The closed-loop configuration (attsim::firmware_closed_loop: the standard models plus the command
+# inputs) where the target asks for its row: a B-dot check linking every call of that API, its own image
+# check and budgets (ATTSIM_CROSS_CLOSED_LOOP_BUDGET), and its run under qemu.
+if(ATTSIM_CROSS_CLOSED_LOOP AND ATTSIM_CROSS_BAREMETAL)
+  set(program attsim_closed_loop_float)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/closed_loop)
+  file(MAKE_DIRECTORY ${dir})
+  add_executable(${program} closed_loop_check.c ${console})
+  set_target_properties(${program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}"
+                        RUNTIME_OUTPUT_DIRECTORY ${dir})
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
+  target_link_libraries(${program} PRIVATE attsim::firmware_closed_loop ${console_libs})
+  target_link_options(${program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${program}>.map)
+
+  add_library(attsim_size_probe_closed_loop OBJECT simulator_size_probe.cpp)
+  target_link_libraries(attsim_size_probe_closed_loop PRIVATE attsim::firmware)
+  target_compile_definitions(attsim_size_probe_closed_loop PRIVATE ATTSIM_PROBE_SCALAR=float
+                             ATTSIM_PROBE_CLOSED_LOOP ${ATTSIM_FIRMWARE_DEFINITIONS})
+  target_compile_options(attsim_size_probe_closed_loop PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
+
+  set(budget_args "")
+  foreach(item IN LISTS ATTSIM_CROSS_CLOSED_LOOP_BUDGET)
+    list(APPEND budget_args --budget ${item})
+  endforeach()
+  set(figures ${dir}/budgets_float.json)
+  add_custom_command(
+    OUTPUT ${figures}
+    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}-closed-loop
+            --scalar float --elf $<TARGET_FILE:${program}> --map $<TARGET_FILE:${program}>.map
+            --nm ${CMAKE_NM} --ci-dir ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware_closed_loop.dir
+            --probe $<TARGET_OBJECTS:attsim_size_probe_closed_loop> ${budget_args} --forbid-double --whole-image
+            --json ${figures}
+    DEPENDS ${program} attsim_size_probe_closed_loop $<TARGET_OBJECTS:attsim_size_probe_closed_loop>
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
+    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} float, closed loop"
+    VERBATIM)
+  add_custom_target(attsim_image_check_closed_loop ALL DEPENDS ${figures})
+  if(ATTSIM_CROSS_QEMU_MACHINE)
+    add_test(NAME cross_closed_loop_float
+             COMMAND ${ATTSIM_QEMU_SYSTEM_ARM} -M ${ATTSIM_CROSS_QEMU_MACHINE} -nographic -monitor none -serial none
+                     -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:${program}>)
+    set_tests_properties(cross_closed_loop_float PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
+  endif()
+endif()

@@ -64,7 +64,8 @@ def symbols(nm, elf):
 
 
 def map_sizes(map_path):
-    """Bytes of .text/.data/.bss per origin ('firmware' = libattsim.a, 'runtime' = other libraries,
+    """Bytes of .text/.data/.bss per origin ('firmware' = libattsim.a or libattsim_closed_loop.a,
+    'runtime' = other libraries,
     'program' = the program's own objects) of the input sections the linker kept."""
     sizes = {o: {"text": 0, "data": 0, "bss": 0} for o in ("firmware", "runtime", "program")}
     in_memory_map = False
@@ -110,7 +111,7 @@ def add_section(sizes, name, size, origin):
         kind = "data"
     else:
         kind = "text"  # code, read-only data, tables: flash
-    if "libattsim.a(" in origin:
+    if re.search(r"libattsim(_closed_loop)?\.a\(", origin):
         who = "firmware"
     elif re.search(r"lib[^/()]*\.(a|so)(\(|$)", origin) or "crt" in os.path.basename(origin.split("(")[0]):
         who = "runtime"

@@ -8,12 +8,16 @@
 #endif
 
 using S = ATTSIM_PROBE_SCALAR;
+#if defined(ATTSIM_PROBE_CLOSED_LOOP)
+using Sim = attsim::Simulator<S, attsim::ClosedLoopModels<S>>;  // attsim::firmware_closed_loop
+#else
 using Sim = attsim::Simulator<S>;
+#endif
 
 extern "C" {
 Sim attsim_probe_simulator;                                   //!< the whole instance
 Sim::Dynamics attsim_probe_dynamics;                          //!< right-hand side and its parameters
-attsim::StandardModels<S> attsim_probe_torque_set;            //!< the four torque models
+Sim::ModelSetType attsim_probe_torque_set;                    //!< the torque models of the set
 attsim::InducedMagnetization<S> attsim_probe_induced;         //!< largest torque model (K tensor)
 attsim::DipoleField<S> attsim_probe_field;                    //!< field on the orbit
 attsim::CircularOrbit<S> attsim_probe_orbit;                  //!< orbit parameters

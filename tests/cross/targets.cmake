@@ -10,6 +10,8 @@
 #   ATTSIM_CROSS_GOAL_<s>       "key=bytes;..." the product's goals, reported as met or not met
 #   ATTSIM_CROSS_PAINTED_LIMIT  [bytes] enforced on the stack the image measures by painting (bare metal)
 #   ATTSIM_CROSS_PAINTED_GOAL   [bytes] reported against that measurement
+#   ATTSIM_CROSS_CLOSED_LOOP    ON: also check attsim::firmware_closed_loop (float, bare metal) with
+#                               ATTSIM_CROSS_CLOSED_LOOP_BUDGET "key=bytes;..." enforced on it
 # Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
 # the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
 # by a regression guard (docs/integration.md lists both).
@@ -23,6 +25,8 @@ set(ATTSIM_CROSS_GOAL_float "")
 set(ATTSIM_CROSS_GOAL_double "")
 set(ATTSIM_CROSS_PAINTED_LIMIT "")
 set(ATTSIM_CROSS_PAINTED_GOAL "")
+set(ATTSIM_CROSS_CLOSED_LOOP OFF)
+set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "")
 
 if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_SCALARS float)
@@ -35,6 +39,9 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_BUDGET_float "text=8192;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
+  # The closed-loop configuration's own row (the standard models plus the two command inputs).
+  set(ATTSIM_CROSS_CLOSED_LOOP ON)
+  set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "text=9216;data=0;bss=0;state=288;stack=512")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)
