@@ -19,6 +19,7 @@
 #include "attsim/equilibria/maps.hpp"
 #include "attsim/equilibria/report.hpp"
 #include "cli/cli_support.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
 
@@ -77,6 +78,7 @@ void run_branches(const BranchesOptions& o) {
   }
   std::string note;
   const bool plotted = o.plot && draw_plot("equilibria_branches.py", csv, png.string(), note);
+  fail_if_interrupted("branches", "written: " + csv + " (no plot)");
   std::printf("attsim branches: m = %g, %d values of n in [%g, %g], %.2f s\n", o.m, o.samples, bo.n_min, bo.n_max,
               seconds);
   std::printf("%zu equilibria on %zu branch labels; %d energy minima; %d where paper 2's printed (27)/(30) hold "

@@ -17,6 +17,7 @@
 #include "attsim/equilibria/maps.hpp"
 #include "attsim/equilibria/report.hpp"
 #include "cli/cli_support.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
 
@@ -67,6 +68,7 @@ void run_map(const MapOptions& o) {
   }
   std::string note;
   const bool plotted = o.plot && draw_plot("equilibria_map.py", csv, o.png, note);
+  fail_if_interrupted("map", "written: " + csv + " (no plot)");
   std::printf("attsim map: %d × %d cells, m in [%g, %g], n in [%g, %g], %.2f s\n", mo.m_cells, mo.n_cells, mo.m_min,
               mo.m_max, mo.n_min, mo.n_max, seconds);
   std::printf("cells by number of equilibria:");
