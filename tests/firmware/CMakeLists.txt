@@ -18,6 +18,7 @@ set(firmware_tests
   sim/invariants_test
   sim/sign_sensitivity_test
   sim/open_model_test
+  sim/passive_magnetic_test
 )
 foreach(t IN LISTS firmware_tests)
   string(REPLACE "/" "_" name "firmware_${t}")

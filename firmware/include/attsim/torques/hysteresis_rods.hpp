@@ -12,9 +12,8 @@
 // Evaluation: with u = π B/(2 B_s) in (−π/2, π/2), cos²u (H − H_opp)² = (H_rev cos u − sin u/p)² with
 // H_rev = H + sgn(Ḣ) H_c, so
 //   dB/dt = (2 p B_s/π)/(4 H_c²) · (H_rev cos u − sin u/p)² · Ḣ,
-// with sin u and cos u from their series (math/quarter_wave.hpp): no division, no library call and no
-// branch on B per stage, and finite (the model's own continuation) even where a stage overshoots B_s.
-// Near |B| = B_s the term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
+// with sin u and cos u from their series (math/quarter_wave.hpp): no division and no library call per
+// stage; a stage that overshoots B_s is evaluated at ±B_s (bounded rate and moment). Near |B| = B_s the term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
 // ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep |ΔH| per step well below
 // H_c (max_step_ratio()).
 // B stays strictly inside (−B_s, B_s): after each step constrain() holds it at ±(1 − 4ε) B_s and says so.
@@ -82,6 +81,7 @@ template <typename T> struct HysteresisRodCoefficients {
   T inv_shape = T(0);             //!< [A/m] 1/p
   T gain = T(0);                  //!< [T m^3/A^3] (2 p B_s/π)/(4 H_c²)
   T angle_scale = T(0);           //!< [1/T] π/(2 B_s): u = angle_scale B
+  T saturation = T(0);            //!< [T] B_s
   T hold = T(0);                  //!< [T] (1 − 4ε) B_s, the largest |B| kept after a step
 
   static HysteresisRodCoefficients from(const HysteresisRod<T>& r) noexcept {
@@ -93,11 +93,20 @@ template <typename T> struct HysteresisRodCoefficients {
     k.inv_shape = T(1) / p;
     k.gain = T(2) * p * r.saturation / Constants<T>::pi / (T(4) * r.coercivity * r.coercivity);
     k.angle_scale = Constants<T>::pi / (T(2) * r.saturation);
+    k.saturation = r.saturation;
     k.hold = (T(1) - T(4) * Eigen::NumTraits<T>::epsilon()) * r.saturation;
     return k;
   }
 
-  /// dB/dt [T/s] at flux density B [T], field H [A/m] and its rate Ḣ [A/(m s)] (the state equation).
+  /// B held in [−B_s, B_s] [T]: what a stage of a step too coarse for the rod, which can overshoot B_s,
+  /// evaluates (the rate and the moment then stay bounded, and the step's result finite for constrain()).
+  ATTSIM_ALWAYS_INLINE T stage_flux_density(T B) const noexcept {
+    const T b = B > saturation ? saturation : B;
+    return b < -saturation ? -saturation : b;
+  }
+
+  /// dB/dt [T/s] at flux density B [T] (|B| <= B_s), field H [A/m] and its rate Ḣ [A/(m s)] (the state
+  /// equation).
   ATTSIM_ALWAYS_INLINE T flux_rate(T B, T H, T H_dot) const noexcept {
     T sin_u, cos_u;
     sin_cos_quarter_wave(angle_scale * B, sin_u, cos_u);
@@ -143,7 +152,7 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
     for (int i = 0; i < n; ++i) {
       const HysteresisRodCoefficients<T>& k = coefficients[i];
       const T hx = k.h_B(0), hy = k.h_B(1), hz = k.h_B(2);
-      const T Bi = B[i];
+      const T Bi = k.stage_flux_density(B[i]);
       const T H = hx * b0 + hy * b1 + hz * b2;
       const T H_dot = hx * d0 + hy * d1 + hz * d2;
       const T s = Bi * k.volume;  // m_i = s h_B

@@ -1,0 +1,233 @@
+// passive_magnetic_test.cpp — hysteresis rods and eddy currents in the simulator, in a field held fixed
+// (ω0 ≈ 0, equatorial: B_B turns only with the body), against identities and closed forms:
+//   work: the kinetic energy changes by exactly Σ V ∫ B dH of the rods;
+//   spin-down: about the major axis, perpendicular to B, with n rods in the spin plane, ω falls linearly
+//     at n V A/(2π I), A the steady loop area at the field's H amplitude (hysteresis_loop.hpp);
+//   eddy currents: the rate perpendicular to B decays as e^(−t/τ), τ = I/(m |B|²), the parallel rate stays;
+// and the same checks fail when either model's torque has the wrong sign.
+#include <cmath>
+#include <cstdint>
+
+#include "attsim/sim/simulator.hpp"
+#include "support/hysteresis_loop.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using attsim::Status;
+using attsim::Vec3;
+
+namespace {
+
+using Passive = attsim::PassiveMagneticModels<double>;
+using Rods = attsim::HysteresisRods<double>;
+using Eddy = attsim::EddyCurrentDamping<double>;
+constexpr double kMu0 = attsim::Constants<double>::vacuum_permeability;
+
+// A model with its torque negated (its state equation kept): a plausible coding slip.
+template <typename Model> struct Flipped : Model {
+  Vec3<double> torque(const attsim::TorqueContext<double>& c, const double* s, double* ds) const noexcept {
+    return -Model::torque(c, s, ds);
+  }
+  Vec3<double> torque(const attsim::TorqueContext<double>& c) const noexcept { return -Model::torque(c); }
+};
+
+// Held field: ω0 ≈ 1e-20 rad/s, equatorial, q_OB = 1, so B_B = (0, b0, 0) until the body turns.
+attsim::SimulatorParams<double> held_field(const Vec3<double>& J, const Vec3<double>& omega, double dt) {
+  attsim::SimulatorParams<double> p;
+  p.gravity_gradient.enabled = false;
+  p.orbit.mu = 1e-30;
+  p.inertia = J;
+  p.omega_BN_B = omega;
+  p.dt = dt;
+  return p;
+}
+
+double field_magnitude(const attsim::SimulatorParams<double>& p) {
+  return attsim::DipoleField<double>(p.field, p.orbit.radius, p.orbit.inclination).magnitude_scale();
+}
+
+double kinetic(const Vec3<double>& J, const Vec3<double>& w) { return 0.5 * w.dot(J.cwiseProduct(w)); }
+
+// n rods of the first material of Table 2 (V = 5e-7 m³) along the given body axes.
+Rods rods_along(std::initializer_list<Vec3<double>> axes) {
+  Rods r;
+  r.enabled = true;
+  for (const Vec3<double>& a : axes) {
+    attsim::HysteresisRod<double>& rod = r.rods[r.count++];
+    rod = attsim::test::rod_of(1.59, 0.35, 0.73);
+    rod.axis_B = a;
+    rod.volume = 5e-7;
+  }
+  return r;
+}
+
+// Slope dω_z/dt [rad/s²] of a body spinning about z (major axis) with the given rods, fitted between
+// t = 20 s and the end of a 200 s run (least squares over the samples at every 1 s).
+template <typename Set, typename RodModel> double spin_down_slope(const RodModel& rods) {
+  const Vec3<double> J(0.01, 0.012, 0.02);
+  attsim::Simulator<double, Set> sim;
+  CHECK(sim.init(held_field(J, Vec3<double>(0, 0, 2.0), 0.002), rods) == Status::ok);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int k = 1; k <= 200; ++k) {
+    CHECK(sim.step(500) == Status::ok);
+    if (k < 20) continue;
+    const double t = sim.time(), w = sim.omega_BN_B()(2);
+    sx += t;
+    sy += w;
+    sxx += t * t;
+    sxy += t * w;
+    ++n;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace
+
+TEST_GROUP(PassiveMagnetic){};
+
+TEST(PassiveMagnetic, KineticEnergyChangesByTheRodsWorkSumOfVTimesTheIntegralOfBdH) {
+  const Vec3<double> J(0.01, 0.012, 0.02);
+  const attsim::SimulatorParams<double> p = held_field(J, Vec3<double>(0.3, -0.2, 1.5), 0.002);
+  const Rods rods = rods_along({Vec3<double>(1, 0, 0), Vec3<double>(0, 1, 1), Vec3<double>(0.3, -1, 0.2)});
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(p, rods) == Status::ok);
+  const auto field_H = [&](int i) {
+    const attsim::TorqueContext<double> c = sim.dynamics().context(sim.state(), sim.time());
+    return rods.rods[i].axis_B.normalized().dot(c.B_B) / kMu0;
+  };
+  double H_prev[3], B_prev[3], work = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    H_prev[i] = field_H(i);
+    B_prev[i] = sim.state_of<Rods>()[i];
+  }
+  const double T0 = kinetic(J, sim.omega_BN_B());
+  for (int k = 0; k < 20000; ++k) {  // 40 s, about ten turns
+    CHECK(sim.step(1) == Status::ok);
+    for (int i = 0; i < 3; ++i) {
+      const double H = field_H(i), B = sim.state_of<Rods>()[i];
+      work += rods.rods[i].volume * 0.5 * (B + B_prev[i]) * (H - H_prev[i]);  // trapezoid V ∫ B dH
+      H_prev[i] = H;
+      B_prev[i] = B;
+    }
+  }
+  const double dT = kinetic(J, sim.omega_BN_B()) - T0;
+  CHECK(dT < 0.0);  // the rods dissipate
+  DOUBLES_EQUAL(work, dT, 1e-4 * std::fabs(dT));
+  LONGS_EQUAL(0u, sim.held_mask());
+}
+
+TEST(PassiveMagnetic, ASpinAboutTheMajorAxisSlowsLinearlyAtNVAOverTwoPiI) {
+  const attsim::SimulatorParams<double> p = held_field(Vec3<double>(0.01, 0.012, 0.02), Vec3<double>(0, 0, 2.0), 0.002);
+  const Rods rods = rods_along({Vec3<double>(1, 0, 0), Vec3<double>(0, 1, 0)});
+  const double H_m = field_magnitude(p) / kMu0;  // each rod sees H = H_m cos(ω t + φ)
+  const double A = attsim::test::steady_loop_area(rods.rods[0], H_m);
+  const double expected = -2.0 * rods.rods[0].volume * A / (2.0 * M_PI * 0.02);
+  const double slope = spin_down_slope<Passive>(rods);
+  DOUBLES_EQUAL(expected, slope, 0.01 * std::fabs(expected));
+}
+
+TEST(PassiveMagnetic, TheSpinDownCheckFailsWhenTheRodTorqueHasTheWrongSign) {
+  using FlippedSet = attsim::ModelSet<double, Flipped<Rods>>;
+  const attsim::SimulatorParams<double> p = held_field(Vec3<double>(0.01, 0.012, 0.02), Vec3<double>(0, 0, 2.0), 0.002);
+  const Rods rods = rods_along({Vec3<double>(1, 0, 0), Vec3<double>(0, 1, 0)});
+  Flipped<Rods> flipped;
+  static_cast<Rods&>(flipped) = rods;
+  const double A = attsim::test::steady_loop_area(rods.rods[0], field_magnitude(p) / kMu0);
+  const double expected = -2.0 * rods.rods[0].volume * A / (2.0 * M_PI * 0.02);
+  const double slope = spin_down_slope<FlippedSet>(flipped);
+  CHECK(std::fabs(slope - expected) > 0.5 * std::fabs(expected));  // it spins up instead
+}
+
+// J = I·1 (no gyroscopic coupling): in a fixed field I ω̇ = −m |B|² ω_⊥, so |ω_⊥| = |ω_⊥(0)| e^(−t/τ) and
+// ω·B̂ is constant; components are compared in the orbital (here inertial) frame.
+TEST(PassiveMagnetic, EddyCurrentsDampTheRatePerpendicularToTheFieldExponentially) {
+  const double I = 0.02;
+  const attsim::SimulatorParams<double> p = held_field(Vec3<double>(I, I, I), Vec3<double>(0.1, 0.05, 0.2), 0.01);
+  const double b = field_magnitude(p), tau = 50.0, m = I / (tau * b * b);
+  Eddy eddy;
+  eddy.enabled = true;
+  eddy.set_isotropic(m);
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(p, eddy) == Status::ok);
+  CHECK(sim.step(10000) == Status::ok);  // 100 s = 2 τ
+  const Vec3<double> w_O = sim.C_OB() * sim.omega_BN_B();  // B_O along Y
+  DOUBLES_EQUAL(0.05, w_O(1), 1e-12);
+  DOUBLES_EQUAL(std::hypot(0.1, 0.2) * std::exp(-100.0 / tau), std::hypot(w_O(0), w_O(2)), 1e-9);
+  double e = 0.0;
+  CHECK(sim.energy(e) == Status::energy_undefined);  // dissipative
+  CHECK(sim.conservative_energy(e) == Status::ok);
+  DOUBLES_EQUAL(kinetic(Vec3<double>(I, I, I), sim.omega_BN_B()), e, 1e-15);
+}
+
+TEST(PassiveMagnetic, TheEddyDecayCheckFailsWhenTheEddyTorqueHasTheWrongSign) {
+  using FlippedSet = attsim::ModelSet<double, Flipped<Eddy>>;
+  const double I = 0.02;
+  const attsim::SimulatorParams<double> p = held_field(Vec3<double>(I, I, I), Vec3<double>(0.1, 0.05, 0.2), 0.01);
+  const double b = field_magnitude(p), tau = 50.0;
+  Flipped<Eddy> eddy;
+  eddy.enabled = true;
+  eddy.set_isotropic(I / (tau * b * b));
+  attsim::Simulator<double, FlippedSet> sim;
+  CHECK(sim.init(p, eddy) == Status::ok);
+  CHECK(sim.step(10000) == Status::ok);
+  const Vec3<double> w_O = sim.C_OB() * sim.omega_BN_B();
+  const double expected = std::hypot(0.1, 0.2) * std::exp(-100.0 / tau);
+  CHECK(std::fabs(std::hypot(w_O(0), w_O(2)) - expected) > expected);  // grows instead
+}
+
+// Default B(0): the limb of the initial sign of Ḣ at the initial H. A rod along x on a body turning
+// about z at +ω sees H = H_m sin(ω t) (B_B = C_BO (0, b0, 0)): Ḣ(0) > 0, so the ascending limb at H = 0,
+// −B_r; turning the other way, the descending limb, +B_r. A given B(0) is used as it is.
+TEST(PassiveMagnetic, TheInitialFluxDensityIsOnTheLimbOfTheInitialFieldRate) {
+  Rods rods = rods_along({Vec3<double>(1, 0, 0), Vec3<double>(1, 0, 0)});
+  rods.rods[1].has_initial_flux_density = true;
+  rods.rods[1].initial_flux_density = 0.1;
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(held_field(Vec3<double>(0.01, 0.01, 0.02), Vec3<double>(0, 0, 1.0), 0.01), rods) == Status::ok);
+  DOUBLES_EQUAL(-0.35, sim.state_of<Rods>()[0], 1e-12);
+  DOUBLES_EQUAL(0.1, sim.state_of<Rods>()[1], 0.0);
+  CHECK(sim.init(held_field(Vec3<double>(0.01, 0.01, 0.02), Vec3<double>(0, 0, -1.0), 0.01), rods) == Status::ok);
+  DOUBLES_EQUAL(0.35, sim.state_of<Rods>()[0], 1e-12);
+  DOUBLES_EQUAL(0.0, sim.state_of<Rods>()[2], 0.0);  // not in use
+}
+
+// Whatever the step does, B stays strictly inside (−B_s, B_s); when it had to be held, held_mask says so.
+// Here a rod of small coercivity and a nearly square loop on a body turning at 3 rad/s with a step that
+// changes H by 14 H_c: its stages overshoot saturation, the steps stay finite and B is held.
+TEST(PassiveMagnetic, TheFluxDensityStaysInsideSaturationAndAHoldIsReported) {
+  Rods rods;
+  rods.enabled = true;
+  rods.count = 1;
+  rods.rods[0] = attsim::test::rod_of(0.2, 0.72, 0.73);
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(held_field(Vec3<double>(0.01, 0.01, 0.02), Vec3<double>(0, 0, 3.0), 0.05), rods) == Status::ok);
+  const double ratio = sim.models().get<Rods>().max_step_ratio(sim.dynamics().context(sim.state(), 0.0), 0.05);
+  CHECK(ratio > 10.0);
+  for (int k = 0; k < 400; ++k) {
+    CHECK(sim.step(1) == Status::ok);
+    const double B = sim.state_of<Rods>()[0];
+    CHECK(B < 0.73 && B > -0.73);
+  }
+  LONGS_EQUAL(1u, sim.held_mask());
+}
+
+TEST(PassiveMagnetic, InvalidRodsOrEddyTensorsAreRejectedAndChangeNothing) {
+  attsim::Simulator<double, Passive> sim;
+  const attsim::SimulatorParams<double> p = held_field(Vec3<double>(0.01, 0.01, 0.02), Vec3<double>(0, 0, 1.0), 0.01);
+  Rods rods = rods_along({Vec3<double>(1, 0, 0)});
+  CHECK(sim.init(p, rods) == Status::ok);
+  CHECK(sim.step(3) == Status::ok);
+  const auto before = sim.state();
+  rods.rods[0].remanence = 0.8;
+  CHECK(sim.init(p, rods) == Status::invalid_rod_remanence);
+  Eddy eddy;
+  eddy.M << 1, 2, 0, 0, 1, 0, 0, 0, 1;
+  CHECK(sim.init(p, eddy) == Status::asymmetric_eddy_tensor);
+  eddy.M << 1, 2, 0, 2, 1, 0, 0, 0, 1;  // eigenvalues 3, −1, 1
+  CHECK(sim.init(p, eddy) == Status::indefinite_eddy_tensor);
+  eddy.M << 1, 1, 0, 1, 1, 0, 0, 0, 0;  // semi-definite: eigenvalues 2, 0, 0
+  CHECK(eddy.validate() == Status::ok);
+  CHECK(sim.state() == before);
+  LONGS_EQUAL(3u, sim.ticks());
+}
