@@ -52,7 +52,7 @@ TEST(CApi, ReadOutMatchesTheCppSimulator) {
   for (int i = 0; i < 3; ++i) {
     DOUBLES_EQUAL(ref.omega_BN_B()(i), w[i], 0.0);
     DOUBLES_EQUAL(ref.angles()(i), ang[i], 0.0);
-    DOUBLES_EQUAL(ref.torques().shell(i), tq.shell[i], 0.0);
+    DOUBLES_EQUAL(ref.torques().of<attsim::InducedMagnetization<double>>()(i), tq.shell[i], 0.0);
     DOUBLES_EQUAL(tq.gravity_gradient[i] + tq.magnet[i] + tq.shell[i] + tq.aero[i], tq.total[i], 1e-20);
   }
   DOUBLES_EQUAL(50.0, t, 1e-12);
