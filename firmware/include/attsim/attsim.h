@@ -116,6 +116,60 @@ ATTSIM_DECLARE_C_API(f, float, 48)
 ATTSIM_DECLARE_C_API(d, double, 80)
 
 #undef ATTSIM_DECLARE_C_API
+
+/* The passive-magnetic set: the standard torques, hysteresis rods (flux densities integrated with the
+   attitude) and eddy-current damping (docs/model.md, docs/integration.md). Its own parameter, storage
+   and telemetry types; the functions mirror the standard ones with the prefix attsim_passive_. */
+#define ATTSIM_ROD_CAPACITY 8 /* most rods of a passive simulator */
+
+#define ATTSIM_DECLARE_PASSIVE_C_API(S, T, STORAGE_WORDS)                                              \
+  /* One hysteresis rod. */                                                                           \
+  typedef struct attsim_rod_##S {                                                                     \
+    T axis[3];                  /* [-] rod axis, body axes, any non-zero length */                    \
+    T volume;                   /* [m^3] V > 0 */                                                     \
+    T coercivity;               /* [A/m] H_c > 0 */                                                   \
+    T remanence;                /* [T] 0 < B_r < B_s */                                               \
+    T saturation;               /* [T] B_s > 0 */                                                     \
+    int has_initial_flux_density; /* 0: B(0) on the limb of the initial sign of dH/dt */              \
+    T initial_flux_density;     /* [T] |B(0)| < B_s, when has_initial_flux_density is 1 */            \
+  } attsim_rod_##S;                                                                                   \
+  typedef struct attsim_passive_params_##S {                                                          \
+    attsim_params_##S standard;   /* body, orbit, standard torques, initial state, step */           \
+    int rods_enabled;             /* 0 or 1 */                                                        \
+    int rod_count;                /* 0..ATTSIM_ROD_CAPACITY */                                        \
+    attsim_rod_##S rods[ATTSIM_ROD_CAPACITY]; /* rods[0..rod_count) */                                \
+    int eddy_enabled;             /* 0 or 1 */                                                        \
+    T eddy_tensor[9];             /* [S m^4] M, row-major, symmetric positive semi-definite */        \
+  } attsim_passive_params_##S;                                                                        \
+  typedef struct attsim_passive_sim_##S {                                                             \
+    union { uint64_t words[STORAGE_WORDS]; double align_d; void* align_p; } opaque;                   \
+  } attsim_passive_sim_##S;                                                                           \
+  /* Per-model body-axis torques [N m]; standard.total is the sum of every enabled model. */          \
+  typedef struct attsim_passive_torques_##S {                                                         \
+    attsim_torques_##S standard;                                                                      \
+    T rods[3];                                                                                        \
+    T eddy[3];                                                                                        \
+  } attsim_passive_torques_##S;                                                                       \
+  /* The standard defaults, rods and eddy currents off (rod axes x, eddy tensor zero). */             \
+  attsim_status attsim_passive_params_default_##S(attsim_passive_params_##S* p);                      \
+  attsim_status attsim_passive_init_##S(attsim_passive_sim_##S* sim, const attsim_passive_params_##S* p); \
+  attsim_status attsim_passive_step_##S(attsim_passive_sim_##S* sim, uint32_t n);                     \
+  attsim_status attsim_passive_get_quaternion_##S(const attsim_passive_sim_##S* sim, T q_OB[4]);      \
+  attsim_status attsim_passive_get_rate_##S(const attsim_passive_sim_##S* sim, T omega_BN_B[3]);      \
+  attsim_status attsim_passive_get_angles_##S(const attsim_passive_sim_##S* sim, T angles[3]);        \
+  attsim_status attsim_passive_get_time_##S(const attsim_passive_sim_##S* sim, T* t);                 \
+  /* ATTSIM_ENERGY_UNDEFINED whenever the rods or eddy currents are on (they dissipate). */           \
+  attsim_status attsim_passive_get_energy_##S(const attsim_passive_sim_##S* sim, T* energy);          \
+  attsim_status attsim_passive_get_torques_##S(const attsim_passive_sim_##S* sim, attsim_passive_torques_##S* out); \
+  /* Flux densities B_i [T] of rods 0..ATTSIM_ROD_CAPACITY-1 (0 past rod_count); *held: bit i set when \
+     rod i had to be held inside (-B_s, B_s) by a step since init. */                                 \
+  attsim_status attsim_passive_get_rods_##S(const attsim_passive_sim_##S* sim, T B[ATTSIM_ROD_CAPACITY], \
+                                            uint32_t* held);
+
+ATTSIM_DECLARE_PASSIVE_C_API(f, float, 128)
+ATTSIM_DECLARE_PASSIVE_C_API(d, double, 256)
+
+#undef ATTSIM_DECLARE_PASSIVE_C_API
 /* NOLINTEND(bugprone-macro-parentheses) */
 
 #ifdef __cplusplus
