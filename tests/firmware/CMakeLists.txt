@@ -18,6 +18,7 @@ set(firmware_tests
   sim/invariants_test
   sim/sign_sensitivity_test
   sim/open_model_test
+  sim/passive_magnetic_test
   sim/commands_test
 )
 foreach(t IN LISTS firmware_tests)
@@ -36,6 +37,7 @@ set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+attsim_add_test(firmware_c_api_passive_c_api_test c_api/passive_c_api_test.cpp)
 
 # A closed loop in C99: B-dot detumbling against the plant through attsim::firmware_closed_loop.
 add_executable(firmware_c_api_bdot_test c_api/bdot_test.c c_api/bdot_test_wrapper.cpp ../support/bdot.c
