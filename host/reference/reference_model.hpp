@@ -6,8 +6,11 @@
 //   A ṗ = M_x − (C − B) q r,  B q̇ = M_y − (A − C) r p,  C ṙ = M_z − (B − A) p q      (Euler)
 // with the torques of reference_torques.hpp and the dipole field B_O of MODEL.md §4 at the time t.
 // The rate is integrated scaled by rate_scale (so that every state component is of order one and one
-// tolerance fits all). Parameters come from SimulatorParams<double> as plain numbers; no firmware
-// function is called.
+// tolerance fits all). Hysteresis rods add one state each, the flux density over its saturation B/B_s
+// (reference_dissipation.hpp), driven by the field's rate in body axes, which is formed here from the
+// Poisson derivatives of the rows themselves: Ḃ_B,j = Σ_i (ȧ_ij B_O,i + a_ij Ḃ_O,i). Eddy currents use
+// the same Ḃ_B. Parameters come from SimulatorParams<double> as plain numbers; no firmware function
+// is called.
 #pragma once
 
 #include <array>
@@ -15,6 +18,7 @@
 #include <cstddef>
 
 #include "attsim/sim/simulator_params.hpp"
+#include "reference/reference_dissipation.hpp"
 #include "reference/reference_torques.hpp"
 
 namespace attsim::host::reference {
@@ -29,8 +33,12 @@ template <typename Real> Mat<Real> rotation_of_quaternion(Real w0, Real x0, Real
            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}}};
 }
 
-/// Integrated state: a_ij row-major in [0, 9), omega_BN_B / rate_scale in [9, 12).
-template <typename Real> using State = std::array<Real, 12>;
+/// Most hysteresis rods a model holds.
+inline constexpr std::size_t max_rods = 8;
+
+/// Integrated state: a_ij row-major in [0, 9), omega_BN_B / rate_scale in [9, 12), rod k's B/B_s at
+/// 12 + k (unused entries stay zero).
+template <typename Real> using State = std::array<Real, 12 + max_rods>;
 
 template <typename Real> struct ReferenceModel {
   Vec<Real> J{};               //!< [kg m^2] A, B, C
@@ -47,6 +55,10 @@ template <typename Real> struct ReferenceModel {
   Real Q = 0;                  //!< [N] drag force
   Vec<Real> r_cp{};            //!< [m] centre of pressure, body axes
   Real rate_scale = 1;         //!< [rad/s] unit of the integrated rate components
+  std::array<ReferenceRod<Real>, max_rods> rods{};  //!< hysteresis rods [0, n_rods)
+  std::size_t n_rods = 0;      //!< rods in use
+  bool eddy = false;           //!< eddy-current damping on/off
+  Mat<Real> M_eddy{};          //!< [S m^4] eddy-current tensor, body axes
 
   /// The model of simulator parameters p (units as in SimulatorParams: SI, radians).
   static ReferenceModel from_params(const SimulatorParams<double>& p) {
@@ -86,6 +98,29 @@ template <typename Real> struct ReferenceModel {
     return s;
   }
 
+  /// Sets the rods' initial flux: B0[k] [T] where given (has_B0[k]), else the limb of the sign of Ḣ at
+  /// t = 0 through the initial H (ascending when Ḣ >= 0).
+  void set_initial_flux(State<Real>& s, const std::array<Real, max_rods>& B0,
+                        const std::array<bool, max_rods>& has_B0) const {
+    Vec<Real> B_B{}, B_dot_B{};
+    field_in_body(s, Real(0), B_B, B_dot_B);
+    for (std::size_t k = 0; k < n_rods; ++k) {
+      const ReferenceRod<Real>& r = rods[k];
+      const Real B = has_B0[k] ? B0[k] : r.limb(r.along(B_B), !(r.along(B_dot_B) < 0));
+      s[12 + k] = B / r.Bs;
+    }
+  }
+
+  /// Adds a rod (up to max_rods); false when full.
+  bool add_rod(const ReferenceRod<Real>& r) {
+    if (n_rods >= max_rods) return false;
+    rods[n_rods++] = r;
+    return true;
+  }
+
+  /// Rod k's flux density [T] in state s.
+  Real rod_flux(const State<Real>& s, std::size_t k) const { return s[12 + k] * rods[k].Bs; }
+
   static Dcm<Real> dcm(const State<Real>& s) {
     return {{{s[0], s[1], s[2]}, {s[3], s[4], s[5]}, {s[6], s[7], s[8]}}};
   }
@@ -93,7 +128,32 @@ template <typename Real> struct ReferenceModel {
   Vec<Real> rate(const State<Real>& s) const { return {s[9] * rate_scale, s[10] * rate_scale, s[11] * rate_scale}; }
 
   /// Whether a field-dependent torque is on.
-  bool magnetic() const { return magnet || shell; }
+  bool magnetic() const { return magnet || shell || dissipative(); }
+
+  /// Whether a model that dissipates energy (rods, eddy currents) is on.
+  bool dissipative() const { return n_rods > 0 || eddy; }
+
+  /// Ḃ_O [T/s] at time t, the rate of the orbital components of the field.
+  Vec<Real> field_rate_orbital(Real t) const {
+    const Real u = u0 + omega0 * t;
+    const Real k = field_scale * sin_i * omega0;
+    return {-k * std::sin(u), Real(0), Real(-2) * k * std::cos(u)};
+  }
+
+  /// B_B [T] and Ḃ_B [T/s] at state s and time t, Ḃ_B from the Poisson derivatives of the rows of a.
+  void field_in_body(const State<Real>& s, Real t, Vec<Real>& B_B, Vec<Real>& B_dot_B) const {
+    const Dcm<Real> a = dcm(s);
+    const Vec<Real> w = rate(s);
+    const Vec<Real> wr = {w[0] - omega0 * a[1][0], w[1] - omega0 * a[1][1], w[2] - omega0 * a[1][2]};
+    const Vec<Real> B_O = field_orbital(t), Bd_O = field_rate_orbital(t);
+    B_B = to_body<Real>(a, B_O);
+    B_dot_B = to_body<Real>(a, Bd_O);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Vec<Real> a_dot = {a[i][1] * wr[2] - a[i][2] * wr[1], a[i][2] * wr[0] - a[i][0] * wr[2],
+                               a[i][0] * wr[1] - a[i][1] * wr[0]};
+      for (std::size_t j = 0; j < 3; ++j) B_dot_B[j] += a_dot[j] * B_O[i];
+    }
+  }
 
   /// B_O [T] at time t: B_e (R_ref/R)³ (sin i cos u, cos i, −2 sin i sin u), u = u0 + ω0 t.
   Vec<Real> field_orbital(Real t) const {
@@ -109,7 +169,7 @@ template <typename Real> struct ReferenceModel {
     };
     if (gravity_gradient) add(gravity_gradient_torque<Real>(a, J, omega0));
     if (aero) add(aerodynamic_torque<Real>(a, Q, r_cp));
-    if (magnetic()) {
+    if (magnet || shell) {
       const Vec<Real> B = to_body<Real>(a, field_orbital(t));
       if (magnet) add(dipole_torque<Real>(m, B));
       if (shell) add(induced_torque<Real>(K, B));
@@ -127,16 +187,34 @@ template <typename Real> struct ReferenceModel {
       ds[3 * i + 1] = a[i][2] * wr[0] - a[i][0] * wr[2];
       ds[3 * i + 2] = a[i][0] * wr[1] - a[i][1] * wr[0];
     }
-    const Vec<Real> M = torque(a, t);
+    Vec<Real> M = torque(a, t);
+    if (dissipative()) {
+      Vec<Real> B_B{}, B_dot_B{};
+      field_in_body(s, t, B_B, B_dot_B);
+      for (std::size_t k = 0; k < n_rods; ++k) {
+        const ReferenceRod<Real>& r = rods[k];
+        const Real B = rod_flux(s, k);
+        const Vec<Real> tk = r.torque(B, B_B);
+        for (std::size_t i = 0; i < 3; ++i) M[i] += tk[i];
+        ds[12 + k] = r.flux_rate(B, r.along(B_B), r.along(B_dot_B)) / r.Bs;
+      }
+      if (eddy) {
+        const Vec<Real> te = eddy_current_torque<Real>(M_eddy, B_B, B_dot_B);
+        for (std::size_t i = 0; i < 3; ++i) M[i] += te[i];
+      }
+    }
+    for (std::size_t k = n_rods; k < max_rods; ++k) ds[12 + k] = 0;
     ds[9] = (M[0] - (J[2] - J[1]) * w[1] * w[2]) / (J[0] * rate_scale);
     ds[10] = (M[1] - (J[0] - J[2]) * w[2] * w[0]) / (J[1] * rate_scale);
     ds[11] = (M[2] - (J[1] - J[0]) * w[0] * w[1]) / (J[2] * rate_scale);
   }
 
-  /// True when E below is a first integral: no field torque, or a field constant in O (sin i = 0).
-  bool jacobi_defined() const { return !magnetic() || std::fabs(sin_i) < Real(1e-15); }
+  /// True when E below is a first integral: no dissipation, and no field torque or a field constant in O
+  /// (sin i = 0).
+  bool jacobi_defined() const { return !dissipative() && (!magnetic() || std::fabs(sin_i) < Real(1e-15)); }
 
-  /// The Jacobi integral E [J] of MODEL.md §5 (only the enabled torques' potentials).
+  /// The Jacobi integral E [J] of MODEL.md §5 (only the enabled torques' potentials; rods and eddy
+  /// currents have none, so with them this is the conservative part's value).
   Real jacobi(const State<Real>& s, Real t) const {
     const Dcm<Real> a = dcm(s);
     const Vec<Real> w = rate(s);
@@ -147,7 +225,7 @@ template <typename Real> struct ReferenceModel {
       if (gravity_gradient) E += Real(1.5) * omega0 * omega0 * J[j] * a[2][j] * a[2][j];
       if (aero) E += Q * r_cp[j] * a[0][j];
     }
-    if (magnetic()) {
+    if (magnet || shell) {
       const Vec<Real> B = to_body<Real>(a, field_orbital(t));
       for (std::size_t i = 0; i < 3; ++i) {
         if (magnet) E -= m[i] * B[i];

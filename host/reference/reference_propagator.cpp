@@ -34,19 +34,28 @@ ReferenceSample sample_of(const ReferenceModel<Real>& m, const StateR& s, Real t
   const Vec<Real> w = m.rate(s);
   r.omega_BN_B = Vec3<Real>(w[0], w[1], w[2]);
   r.energy = m.jacobi(s, t);
+  for (std::size_t k = 0; k < m.n_rods; ++k) r.rod_B[k] = m.rod_flux(s, k);
   return r;
 }
 
 }  // namespace
 
+static_assert(std::tuple_size<StateR>::value == 20, "propagate_reference's declaration spells the state size");
+
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
   const ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  return propagate_reference(model, model.initial_state(p), times, options);
+}
+
+ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const StateR& s0, const std::vector<Real>& times,
+                                 const ReferenceOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   ReferenceRun run;
   run.energy_defined = model.jacobi_defined();
+  run.n_rods = model.n_rods;
   run.samples.reserve(times.size());
-  StateR s = model.initial_state(p);
+  StateR s = s0;
   std::size_t k = 0;
   // Times at t = 0 are observed from the initial state directly (integrate_times starts there too).
   for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));

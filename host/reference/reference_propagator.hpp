@@ -7,6 +7,7 @@
 // at a 100× tighter tolerance (the self-check) and report the difference.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -28,13 +29,16 @@ struct ReferenceSample {
   Real t = 0;                       //!< [s]
   Mat3<Real> C_OB;                  //!< [-] direction cosines as integrated (v_O = C_OB v_B)
   Vec3<Real> omega_BN_B;            //!< [rad/s] absolute rate, body axes
-  Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined)
+  Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined); with rods
+                                    //!< or eddy currents, the conservative torques' part of it
+  std::array<Real, 8> rod_B{};      //!< [T] flux density of each rod (the first ReferenceRun::n_rods)
 };
 
 /// A reference run at the report times.
 struct ReferenceRun {
   std::vector<ReferenceSample> samples;  //!< one per requested time, in order
   bool energy_defined = false;           //!< E is a first integral of this model
+  std::size_t n_rods = 0;                //!< hysteresis rods in the model
   std::size_t steps = 0;                 //!< accepted steps
   std::size_t evaluations = 0;           //!< right-hand side evaluations
   Real max_orthonormality_error = 0;     //!< max over samples of max |C Cᵀ − I|
@@ -45,5 +49,12 @@ struct ReferenceRun {
 /// (ascending, >= 0, [s]).
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
+
+template <typename R> struct ReferenceModel;
+
+/// Integrates `model` from the state s0 at t = 0 (layout of reference_model.hpp's State) and samples it
+/// at `times` (ascending, >= 0, [s]).
+ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const std::array<Real, 20>& s0,
+                                 const std::vector<Real>& times, const ReferenceOptions& options = {});
 
 }  // namespace attsim::host::reference

@@ -5,3 +5,4 @@ attsim_add_test(host_reference_jacobi_integral_test jacobi_integral_test.cpp LIB
 attsim_add_test(host_reference_firmware_agreement_test firmware_agreement_test.cpp LIBS attsim_host_cli)
 target_compile_definitions(host_reference_firmware_agreement_test PRIVATE
   ATTSIM_AGREEMENT_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+attsim_add_test(host_reference_dissipation_test dissipation_test.cpp LIBS attsim_host_reference)
