@@ -13,13 +13,13 @@ endif()
 add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp progress_bar.cpp output_files.cpp json_writer.cpp
             plots.cpp comparison.cpp convergence.cpp)
 target_include_directories(attsim_host_cli PUBLIC ${PROJECT_SOURCE_DIR}/host ${ATTSIM_CLI11_INCLUDE_DIR})
-target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim_host_reference attsim::firmware)
+target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim_host_reference attsim_host_analysis attsim::firmware)
 target_compile_definitions(attsim_host_cli PRIVATE ATTSIM_PLOTS_DIR="${PROJECT_SOURCE_DIR}/host/plots")
 target_compile_options(attsim_host_cli PRIVATE ${ATTSIM_WARNINGS})
 
 get_property(attsim_cli_verb_libraries GLOBAL PROPERTY ATTSIM_CLI_VERB_LIBRARIES)
 add_executable(attsim main.cpp scenario_command.cpp simulate_command.cpp compare_command.cpp
-               converge_command.cpp)
+               converge_command.cpp settle_command.cpp)
 target_link_libraries(attsim PRIVATE attsim_host_cli ${attsim_cli_verb_libraries})
 target_compile_options(attsim PRIVATE ${ATTSIM_WARNINGS})
 set_target_properties(attsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -35,10 +35,10 @@ std::vector<reference::Real> report_times(const host::Scenario& s) {
 reference::ReferenceRun checked_reference(const host::Scenario& s, const reference::ReferenceOptions& options,
                                           ReferenceCheck& check) {
   const std::vector<reference::Real> times = report_times(s);
-  reference::ReferenceRun run = reference::propagate_reference(s.params, times, options);
+  reference::ReferenceRun run = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, times, options);
   reference::ReferenceOptions tight = options;
   tight.tolerance = options.tolerance / 100;
-  const reference::ReferenceRun fine = reference::propagate_reference(s.params, times, tight);
+  const reference::ReferenceRun fine = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, times, tight);
   check = ReferenceCheck{};
   check.tolerance = static_cast<double>(options.tolerance);
   check.wall_time_s = run.wall_time_s;
@@ -70,7 +70,7 @@ template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, co
   bool energy_ok = true;
   double sum_sq = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const FirmwareRunStatus r = run_firmware<T>(s, [&](std::uint64_t k, const Simulator<T>& sim) {
+  const FirmwareRunStatus r = run_firmware<T>(s, [&](std::uint64_t k, const auto& sim) {
     const reference::ReferenceSample& x = ref.samples[static_cast<std::size_t>(k)];
     const Vec4<Real> q = sim.q_OB().template cast<Real>();
     const double angle = static_cast<double>(attitude_error_angle(q, x.C_OB));

@@ -1,12 +1,16 @@
 // firmware_run.hpp — the firmware's RK4 simulator run over a scenario, reporting at every output time.
 //
 // The run is the on-board code exactly: Simulator<T> with the scenario's parameters rounded once to T
-// (params_cast), stepped in blocks of steps_per_output(s) steps. The sink sees the simulator at report
-// k = 0, 1, …, n (time k · output_every; the simulator's own clock is t0 + ticks·dt in T).
+// (params_cast), stepped in blocks of steps_per_output(s) steps; a scenario with hysteresis rods or eddy
+// currents runs the passive-magnetic set, Simulator<T, PassiveMagneticModels<T, 8>> (the C API's
+// attsim_passive_sim_*), any other the standard set. The sink, which must accept either simulator
+// (a generic lambda), sees it at report k = 0, 1, …, n (time k · output_every; the simulator's own clock
+// is t0 + ticks·dt in T).
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "attsim/sim/simulator.hpp"
 #include "scenario/params_cast.hpp"
@@ -17,25 +21,44 @@ namespace attsim::cli {
 /// Outcome of a firmware run.
 struct FirmwareRunStatus {
   Status status = Status::ok;  //!< ok, or the firmware's error
-  std::uint64_t report = 0;    //!< report index at which it stopped (on error)
+  std::uint64_t report = 0;    //!< last report index reached (on error: the one at which it stopped)
 };
 
-/// Runs Simulator<T> over s with dt = s.params.dt; sink(k, sim) at each report k, and
-/// progress(done_steps, total_steps) after each block.
-template <typename T, typename Sink, typename Progress>
-FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& progress) {
-  Simulator<T> sim;
+/// The passive-magnetic simulator of a scenario's scalar T.
+template <typename T> using PassiveSimulator = Simulator<T, PassiveMagneticModels<T, host::kMaxRods>>;
+
+/// Initialises sim from s (the passive models only for a PassiveSimulator).
+template <typename T> Status init_from(Simulator<T>& sim, const host::Scenario& s) {
+  return sim.init(host::params_cast<T>(s.params));
+}
+template <typename T> Status init_from(PassiveSimulator<T>& sim, const host::Scenario& s) {
+  return sim.init(host::params_cast<T>(s.params), host::rods_cast<T>(s.passive.rods), host::eddy_cast<T>(s.passive.eddy));
+}
+
+/// run_firmware on a given simulator type Sim.
+template <typename Sim, typename Sink, typename Progress>
+FirmwareRunStatus run_firmware_with(const host::Scenario& s, Sink&& sink, Progress&& progress) {
+  Sim sim;
   FirmwareRunStatus r;
-  r.status = sim.init(host::params_cast<T>(s.params));
+  r.status = init_from(sim, s);
   if (r.status != Status::ok) return r;
   const std::uint64_t per = host::steps_per_output(s);
   const std::uint64_t total = host::total_steps(s);
   const std::uint64_t reports = total / per;
-  sink(std::uint64_t{0}, sim);
+  // A sink that returns bool ends the run early by returning false (r.report then says where).
+  const auto keep_going = [&](std::uint64_t k) {
+    if constexpr (std::is_same_v<decltype(sink(k, sim)), bool>) {
+      return sink(k, sim);
+    } else {
+      sink(k, sim);
+      return true;
+    }
+  };
+  if (!keep_going(0)) return r;
   for (std::uint64_t k = 1; k <= reports; ++k) {
     std::uint64_t left = per;
     while (left > 0) {
-      const std::uint32_t n = static_cast<std::uint32_t>(left < Simulator<T>::max_steps_per_call ? left : Simulator<T>::max_steps_per_call);
+      const std::uint32_t n = static_cast<std::uint32_t>(left < Sim::max_steps_per_call ? left : Sim::max_steps_per_call);
       r.status = sim.step(n);
       if (r.status != Status::ok) {
         r.report = k;
@@ -43,10 +66,20 @@ FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& 
       }
       left -= n;
     }
-    sink(k, sim);
+    const bool more = keep_going(k);
     progress(k * per, total);
+    r.report = k;
+    if (!more) return r;
   }
   return r;
+}
+
+/// Runs the scenario's simulator over s with dt = s.params.dt; sink(k, sim) at each report k, and
+/// progress(done_steps, total_steps) after each block.
+template <typename T, typename Sink, typename Progress>
+FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& progress) {
+  if (s.passive.any()) return run_firmware_with<PassiveSimulator<T>>(s, sink, progress);
+  return run_firmware_with<Simulator<T>>(s, sink, progress);
 }
 
 /// run_firmware without progress reports.

@@ -1,7 +1,9 @@
 // simulate_command.cpp — `attsim simulate [SCENARIO] [-o FILE.csv] [--quiet]`: the firmware RK4 run.
 //
 // CSV columns (contract 2): t, qw, qx, qy, qz, alpha_deg, beta_deg, gamma_deg, wx, wy, wz, energy,
-// with q = q_OB, w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty).
+// with q = q_OB, w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty);
+// with hysteresis rods or eddy currents E is not an integral and `energy` holds the conservative models'
+// part of it. With rods, rod1_B … rodN_B [T] (each rod's flux density) follow `energy`.
 // Numbers carry the run scalar's round-trip precision (9 digits for float, 17 for double).
 #include <cstdio>
 #include <memory>
@@ -25,7 +27,8 @@ struct SimulateOptions {
   bool quiet = false;    //!< no progress bar
 };
 
-template <typename T> void write_row(std::FILE* f, const Simulator<T>& sim, int digits) {
+template <typename Sim> void write_row(std::FILE* f, const Sim& sim, int digits) {
+  using T = typename Sim::ModelSetType::Scalar;
   const double r2d = 180.0 / Constants<double>::pi;
   const Vec4<T> q = sim.q_OB();
   const Vec3<T> a = sim.angles();
@@ -35,7 +38,14 @@ template <typename T> void write_row(std::FILE* f, const Simulator<T>& sim, int 
                double(a(0)) * r2d, digits, double(a(1)) * r2d, digits, double(a(2)) * r2d, digits, double(w(0)),
                digits, double(w(1)), digits, double(w(2)));
   T e = T(0);
-  if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+  if constexpr (Sim::model_state_size > 0) {
+    if (sim.conservative_energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+    const auto& rods = sim.models().template get<HysteresisRods<T, host::kMaxRods>>();
+    const T* B = sim.template state_of<HysteresisRods<T, host::kMaxRods>>();
+    for (int i = 0; i < rods.count; ++i) std::fprintf(f, ",%.*g", digits, double(B[i]));
+  } else {
+    if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+  }
   std::fputc('\n', f);
 }
 
@@ -47,10 +57,13 @@ template <typename T> void simulate(const host::Scenario& s, const SimulateOptio
     out = file.stream();
   }
   const int digits = sizeof(T) == sizeof(float) ? 9 : 17;
-  std::fputs("t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy\n", out);
+  std::fputs("t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy", out);
+  const int rods = s.passive.rods.enabled ? s.passive.rods.count : 0;
+  for (int i = 1; i <= rods; ++i) std::fprintf(out, ",rod%d_B", i);
+  std::fputc('\n', out);
   ProgressBar bar("simulate", !o.quiet);
   const FirmwareRunStatus r = run_firmware<T>(
-      s, [&](std::uint64_t, const Simulator<T>& sim) { write_row(out, sim, digits); },
+      s, [&](std::uint64_t, const auto& sim) { write_row(out, sim, digits); },
       [&](std::uint64_t done, std::uint64_t total) { bar.update(done, total); });
   bar.finish();
   if (r.status != Status::ok) {

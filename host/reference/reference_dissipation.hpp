@@ -1,6 +1,6 @@
 // reference_dissipation.hpp — hysteresis rods and eddy-current damping, the reference's own formulas.
 //
-// Written from the physics of MODEL.md §4b (Flatley–Henretty rods in their ODE form, eddy currents in a
+// Written from the physics of docs/model.md (hysteresis rods, eddy-current damping) (Flatley–Henretty rods in their ODE form, eddy currents in a
 // conducting body), not from firmware/, which the reference must not call. Body axes; SI units.
 //
 // Rod (unit axis ê, volume V, coercivity H_c, remanence B_r, saturation B_s), with p = tan(π B_r/(2 B_s))/H_c:

@@ -48,6 +48,31 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
   return propagate_reference(model, model.initial_state(p), times, options);
 }
 
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
+                                 const ReferenceOptions& options) {
+  ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  std::array<Real, max_rods> B0{};
+  std::array<bool, max_rods> has_B0{};
+  if (rods.enabled) {
+    for (int i = 0; i < rods.count && i < int(max_rods); ++i) {
+      const HysteresisRod<double>& r = rods.rods[i];
+      model.add_rod(ReferenceRod<Real>::make({Real(r.axis_B(0)), Real(r.axis_B(1)), Real(r.axis_B(2))}, Real(r.volume),
+                                             Real(r.coercivity), Real(r.remanence), Real(r.saturation)));
+      B0[std::size_t(i)] = Real(r.initial_flux_density);
+      has_B0[std::size_t(i)] = r.has_initial_flux_density;
+    }
+  }
+  if (eddy.enabled) {
+    model.eddy = true;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) model.M_eddy[i][j] = Real(eddy.M(Eigen::Index(i), Eigen::Index(j)));
+  }
+  StateR s0 = model.initial_state(p);
+  model.set_initial_flux(s0, B0, has_B0);
+  return propagate_reference(model, s0, times, options);
+}
+
 ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const StateR& s0, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
   const auto start = std::chrono::steady_clock::now();

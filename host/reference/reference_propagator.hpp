@@ -13,6 +13,8 @@
 
 #include "attsim/core/types.hpp"
 #include "attsim/sim/simulator_params.hpp"
+#include "attsim/torques/eddy_current_damping.hpp"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 namespace attsim::host::reference {
 
@@ -48,6 +50,12 @@ struct ReferenceRun {
 /// Integrates the reference model of p from t = 0 (p.t0 is ignored) and samples it at `times`
 /// (ascending, >= 0, [s]).
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
+                                 const ReferenceOptions& options = {});
+
+/// The same with hysteresis rods and eddy-current damping (their parameters read as plain numbers; the
+/// rods' initial flux as the firmware defines it: B(0) when given, else the limb of the initial sign of Ḣ).
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
 
 template <typename R> struct ReferenceModel;

@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "attsim/sim/simulator_params.hpp"
+#include "attsim/torques/eddy_current_damping.hpp"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 namespace attsim::host {
 
@@ -44,6 +46,33 @@ template <typename To, typename From> SimulatorParams<To> params_cast(const Simu
   q.omega_BN_B = p.omega_BN_B.unaryExpr(&scalar_cast<To, From>);
   q.dt = scalar_cast<To>(p.dt);
   q.t0 = scalar_cast<To>(p.t0);
+  return q;
+}
+
+/// Hysteresis rods with every number converted to To.
+template <typename To, typename From, int N> HysteresisRods<To, N> rods_cast(const HysteresisRods<From, N>& r) {
+  HysteresisRods<To, N> q;
+  q.enabled = r.enabled;
+  q.count = r.count;
+  for (int i = 0; i < N; ++i) {
+    const HysteresisRod<From>& a = r.rods[i];
+    HysteresisRod<To>& b = q.rods[i];
+    b.axis_B = a.axis_B.unaryExpr(&scalar_cast<To, From>);
+    b.volume = scalar_cast<To>(a.volume);
+    b.coercivity = scalar_cast<To>(a.coercivity);
+    b.remanence = scalar_cast<To>(a.remanence);
+    b.saturation = scalar_cast<To>(a.saturation);
+    b.has_initial_flux_density = a.has_initial_flux_density;
+    b.initial_flux_density = scalar_cast<To>(a.initial_flux_density);
+  }
+  return q;
+}
+
+/// Eddy-current damping with its tensor converted to To.
+template <typename To, typename From> EddyCurrentDamping<To> eddy_cast(const EddyCurrentDamping<From>& e) {
+  EddyCurrentDamping<To> q;
+  q.enabled = e.enabled;
+  q.M = e.M.unaryExpr(&scalar_cast<To, From>);
   return q;
 }
 

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "attsim/sim/simulator_params.hpp"
+#include "attsim/torques/eddy_current_damping.hpp"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 namespace attsim::host {
 
@@ -33,6 +35,32 @@ enum class RateForm { relative, absolute };
 /// How the induced magnetization was written.
 enum class ShellForm { k_axis, permeability_volume_axis, susceptibility };
 
+/// How the eddy-current damping was written.
+enum class EddyForm { coefficient, tensor };
+
+/// Most hysteresis rods a scenario holds (the passive-magnetic model set's capacity).
+inline constexpr int kMaxRods = 8;
+
+/// The dissipative magnetic models of a scenario (the passive-magnetic set's models past the standard four).
+struct PassiveMagnetics {
+  HysteresisRods<double, kMaxRods> rods;  //!< [[torques.hysteresis_rod]]; enabled when there is one
+  EddyCurrentDamping<double> eddy;        //!< [torques.eddy_current]
+  /// True when a model of the passive-magnetic set past the standard four is on.
+  bool any() const noexcept { return (rods.enabled && rods.count > 0) || eddy.enabled; }
+};
+
+/// The optional [settle] table (attsim settle); absent entries take the defaults of the analysis.
+struct SettleSettings {
+  bool has_body_axis = false;              //!< body_axis given (default: the magnet's direction)
+  std::array<double, 3> body_axis{0, 0, 1};  //!< [-] body axes
+  bool target_is_field = true;             //!< target = "field" (default) or a vector in O
+  std::array<double, 3> target_O{0, 0, 1};   //!< [-] orbital axes, when !target_is_field
+  double threshold_deg = 10.0;             //!< [deg]
+  bool has_window = false;                 //!< window given (default: one orbital period)
+  double window_s = 0.0;                   //!< [s]
+  bool present = false;                    //!< the table was in the file (printed back then)
+};
+
 /// The alternatives a file chose and their values as written.
 struct ScenarioForm {
   bool orbit_by_altitude = true;                    //!< `altitude` (else `radius`)
@@ -48,12 +76,17 @@ struct ScenarioForm {
   double shell_relative_permeability = 1.0;         //!< [-] μ_r, when permeability_volume_axis
   double shell_volume = 0.0;                        //!< [m^3] V, when permeability_volume_axis
   std::array<double, 3> shell_axis{};               //!< [-] axis as written (not normalised)
+  EddyForm eddy = EddyForm::coefficient;            //!< `coefficient` or `tensor`
+  double eddy_coefficient = 0.0;                    //!< [S m^4] as written, when coefficient
+  bool eddy_present = false;                        //!< [torques.eddy_current] was in the file
 };
 
 /// A complete scenario.
 struct Scenario {
   SimulatorParams<double> params;  //!< firmware parameters, SI (params.dt is [run] step)
   RunSettings run;                 //!< [run]
+  PassiveMagnetics passive;        //!< hysteresis rods and eddy currents (the passive-magnetic set)
+  SettleSettings settle;           //!< [settle]
   ScenarioForm form;               //!< how the file wrote its alternatives
   std::string source;              //!< file name, or "<default>"
 };

@@ -22,6 +22,7 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
+#include "attsim/sim/simulator.hpp"
 #include "scenario/params_cast.hpp"
 #include "status_message.hpp"
 
@@ -30,6 +31,11 @@ namespace {
 
 /// Most steps a scenario may ask for (about 3 years at 10 Hz); more is surely a mistake.
 constexpr double kMaxSteps = 1e12;
+
+/// Largest |ΔH|/H_c one step may make at the initial state of a scenario with rods: the rods' ODE is
+/// stiff near a limb (attraction rate ≈ |Ḣ|/H_c), and RK4 follows it only while a step moves H by a
+/// small part of H_c (docs/model.md, choosing the step).
+constexpr double kMaxRodStepRatio = 0.25;
 
 /// Relative slack when checking that a ratio of times is a whole number.
 constexpr double kWholeSlack = 1e-9;
@@ -377,8 +383,93 @@ void read_shell(Context& ctx, const toml::table& s, Scenario& sc) {
   p.shell.enabled = enabled;
 }
 
+/// The key of rod field a Status of HysteresisRod::validate refers to.
+const char* rod_key_of(Status s, const HysteresisRod<double>& r) {
+  switch (s) {
+    case Status::zero_rod_axis: return "torques.hysteresis_rod.axis";
+    case Status::non_positive_rod_volume: return "torques.hysteresis_rod.volume";
+    case Status::non_positive_rod_coercivity: return "torques.hysteresis_rod.coercivity";
+    case Status::non_positive_rod_saturation: return "torques.hysteresis_rod.saturation";
+    case Status::invalid_rod_remanence: return "torques.hysteresis_rod.remanence";
+    case Status::rod_flux_density_out_of_range: return "torques.hysteresis_rod.initial_flux_density";
+    default: return r.volume > 0 && r.coercivity > 0 ? "torques.hysteresis_rod.saturation" : "torques.hysteresis_rod.volume";
+  }
+}
+
+/// [[torques.hysteresis_rod]]: an array of tables, one per rod.
+void read_rods(Context& ctx, TableReader& t, Scenario& sc) {
+  HysteresisRods<double, kMaxRods>& rods = sc.passive.rods;
+  rods.enabled = false;
+  rods.count = 0;
+  const toml::node* n = t.find("hysteresis_rod");
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) {
+    ctx.fail_at(n->source(), "torques.hysteresis_rod",
+                std::string("expected an array of tables ([[torques.hysteresis_rod]], one per rod), got ") + type_name(n->type()));
+  }
+  if (a->size() > static_cast<std::size_t>(kMaxRods)) {
+    ctx.fail_at((*a)[kMaxRods].source(), "torques.hysteresis_rod",
+                std::to_string(a->size()) + " rods, more than the capacity " + std::to_string(kMaxRods) + " (" +
+                    status_name(Status::too_many_rods) + ")");
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table& rt = *(*a)[i].as_table();
+    TableReader r(ctx, rt, "torques.hysteresis_rod",
+                  {"axis", "volume", "coercivity", "remanence", "saturation", "initial_flux_density"});
+    HysteresisRod<double>& rod = rods.rods[i];
+    rod.axis_B = vec3(r.vector<3>("axis"));
+    rod.volume = r.number("volume");
+    rod.coercivity = r.number("coercivity");
+    rod.remanence = r.number("remanence");
+    rod.saturation = r.number("saturation");
+    rod.has_initial_flux_density = r.has("initial_flux_density");
+    rod.initial_flux_density = r.number_or("initial_flux_density", 0.0);
+    const Status st = rod.validate();
+    if (st != Status::ok) {
+      const std::string key = rod_key_of(st, rod);
+      const toml::node* at = rt.get(key.substr(key.rfind('.') + 1));
+      ctx.fail_at(at ? at->source() : rt.source(), key,
+                  "rod " + std::to_string(i + 1) + ": " + status_message(st) + " (" + status_name(st) + ")");
+    }
+  }
+  rods.count = static_cast<int>(a->size());
+  rods.enabled = rods.count > 0;
+}
+
+/// [torques.eddy_current]: `coefficient` (M = m I) or `tensor` (3×3, symmetric positive semi-definite).
+void read_eddy(Context& ctx, TableReader& t, Scenario& sc) {
+  EddyCurrentDamping<double>& e = sc.passive.eddy;
+  e.enabled = false;
+  sc.form.eddy_present = false;
+  const toml::table* et = t.subtable("eddy_current");
+  if (!et) return;
+  TableReader r(ctx, *et, "torques.eddy_current", {"enabled", "coefficient", "tensor"});
+  sc.form.eddy_present = true;
+  const bool scalar = r.one_of("coefficient", "tensor");
+  const std::string key = scalar ? "torques.eddy_current.coefficient" : "torques.eddy_current.tensor";
+  if (scalar) {
+    sc.form.eddy = EddyForm::coefficient;
+    sc.form.eddy_coefficient = r.number("coefficient");
+    if (sc.form.eddy_coefficient < 0.0) {
+      ctx.fail_key(key, "must be >= 0 [S m^4], got " + format_number(sc.form.eddy_coefficient) + " (" +
+                            status_name(Status::indefinite_eddy_tensor) + ")");
+    }
+    e.set_isotropic(sc.form.eddy_coefficient);
+  } else {
+    sc.form.eddy = EddyForm::tensor;
+    const auto M = r.matrix3("tensor");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) e.M(i, j) = M[std::size_t(i)][std::size_t(j)];
+  }
+  const Status st = e.validate();
+  if (st != Status::ok) ctx.fail_key(key, std::string(status_message(st)) + " (" + status_name(st) + ")");
+  e.enabled = r.boolean_or("enabled", true);
+}
+
 void read_torques(Context& ctx, TableReader& root, Scenario& sc) {
-  TableReader t(ctx, root.required_subtable("torques"), "torques", {"gravity_gradient", "magnet", "shell", "aero"});
+  TableReader t(ctx, root.required_subtable("torques"), "torques",
+                {"gravity_gradient", "magnet", "shell", "aero", "hysteresis_rod", "eddy_current"});
   SimulatorParams<double>& p = sc.params;
   p.gravity_gradient.enabled = t.boolean("gravity_gradient");
   p.magnet.enabled = false;
@@ -396,6 +487,8 @@ void read_torques(Context& ctx, TableReader& root, Scenario& sc) {
     p.aero.force = at.number("force");
     p.aero.r_cp_B = vec3(at.vector<3>("center_of_pressure"));
   }
+  read_rods(ctx, t, sc);
+  read_eddy(ctx, t, sc);
 }
 
 /// Reads [initial] (after [orbit], whose rate turns rate_rel into omega_BN_B).
@@ -447,6 +540,59 @@ void read_run(Context& ctx, TableReader& root, Scenario& sc) {
   }
 }
 
+/// [settle] (optional): what `attsim settle` calls settled.
+void read_settle(Context& ctx, TableReader& root, Scenario& sc) {
+  const toml::table* st = root.subtable("settle");
+  if (!st) return;
+  TableReader t(ctx, *st, "settle", {"body_axis", "target", "threshold_deg", "window"});
+  SettleSettings& s = sc.settle;
+  s.present = true;
+  if (t.has("body_axis")) {
+    s.has_body_axis = true;
+    s.body_axis = t.vector<3>("body_axis");
+    if (s.body_axis[0] == 0.0 && s.body_axis[1] == 0.0 && s.body_axis[2] == 0.0)
+      ctx.fail_key("settle.body_axis", "must not be the zero vector");
+  }
+  if (const toml::node* n = t.find("target")) {
+    if (n->is_string()) {
+      if (n->as_string()->get() != "field")
+        ctx.fail_at(n->source(), "settle.target", "expected \"field\" or [x, y, z] in orbital axes, got \"" +
+                                                      n->as_string()->get() + "\"");
+      s.target_is_field = true;
+    } else {
+      s.target_is_field = false;
+      s.target_O = t.vector<3>("target");
+      if (s.target_O[0] == 0.0 && s.target_O[1] == 0.0 && s.target_O[2] == 0.0)
+        ctx.fail_key("settle.target", "must not be the zero vector");
+    }
+  }
+  s.threshold_deg = t.number_or("threshold_deg", 10.0);
+  if (!(s.threshold_deg > 0.0 && s.threshold_deg <= 180.0))
+    ctx.fail_key("settle.threshold_deg", "must be in (0, 180] [deg], got " + format_number(s.threshold_deg));
+  if (t.has("window")) {
+    s.has_window = true;
+    s.window_s = t.number("window");
+    if (!(s.window_s >= 0.0)) ctx.fail_key("settle.window", "must be >= 0 [s], got " + format_number(s.window_s));
+  }
+}
+
+/// Fails naming run.step when one step would move a rod's H by more than kMaxRodStepRatio H_c at the
+/// initial state (the firmware's own measure, HysteresisRods::max_step_ratio).
+void check_rod_step(const Context& ctx, const Scenario& sc) {
+  if (!(sc.passive.rods.enabled && sc.passive.rods.count > 0)) return;
+  Simulator<double, PassiveMagneticModels<double, kMaxRods>> sim;
+  if (sim.init(sc.params, sc.passive.rods, sc.passive.eddy) != Status::ok) return;  // named elsewhere
+  const auto& sys = sim.dynamics();
+  const auto c = sys.context(sim.state(), sim.time());
+  const double ratio = sim.models().template get<HysteresisRods<double, kMaxRods>>().max_step_ratio(c, sc.params.dt);
+  if (ratio > kMaxRodStepRatio) {
+    const double dt_max = sc.params.dt * kMaxRodStepRatio / ratio;
+    ctx.fail_key("run.step", "cannot resolve the hysteresis rods at the initial rates: one step moves H by " +
+                                 format_number(ratio) + " H_c (at most " + format_number(kMaxRodStepRatio) +
+                                 "); use a step of at most " + format_number(dt_max) + " s");
+  }
+}
+
 /// Whole-number ratio a / b (b > 0), or fails naming key.
 std::uint64_t whole_ratio(const Context& ctx, double a, double b, const std::string& key, const std::string& what) {
   const double r = a / b;
@@ -490,15 +636,17 @@ Scenario read_root(Context& ctx, const toml::table& root_table, std::string_view
   Scenario sc;
   sc.source = std::string(source);
   sc.params = SimulatorParams<double>{};
-  TableReader root(ctx, root_table, "", {"satellite", "orbit", "field", "torques", "initial", "run"});
+  TableReader root(ctx, root_table, "", {"satellite", "orbit", "field", "torques", "initial", "run", "settle"});
   read_satellite(ctx, root, sc);
   read_orbit(ctx, root, sc);
   read_field(ctx, root, sc);
   read_torques(ctx, root, sc);
   read_initial(ctx, root, sc);
   read_run(ctx, root, sc);
+  read_settle(ctx, root, sc);
   validate_with_firmware(ctx, sc);
   check_run(ctx, sc);
+  check_rod_step(ctx, sc);
   return sc;
 }
 

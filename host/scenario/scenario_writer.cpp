@@ -103,6 +103,29 @@ std::string scenario_to_toml(const Scenario& sc) {
   if (!p.aero.enabled) o << line("enabled", "false");
   o << line("force", num(p.aero.force), "N, Q");
   o << line("center_of_pressure", vec3(p.aero.r_cp_B), "m, body axes");
+  const PassiveMagnetics& pm = sc.passive;
+  for (int i = 0; i < pm.rods.count; ++i) {
+    const HysteresisRod<double>& r = pm.rods.rods[i];
+    o << "[[torques.hysteresis_rod]]               # one table per rod (optional, at most 8)\n";
+    o << line("axis", vec3(r.axis_B), "body axes (normalised)");
+    o << line("volume", num(r.volume), "m^3, V");
+    o << line("coercivity", num(r.coercivity), "A/m, H_c");
+    o << line("remanence", num(r.remanence), "T, B_r < B_s");
+    o << line("saturation", num(r.saturation), "T, B_s");
+    if (r.has_initial_flux_density)
+      o << line("initial_flux_density", num(r.initial_flux_density), "T, B(0) (optional: the limb of the initial sign of dH/dt)");
+  }
+  if (f.eddy_present) {
+    o << "[torques.eddy_current]                   # tau = B_B x (M dB_B/dt)\n";
+    if (!pm.eddy.enabled) o << line("enabled", "false");
+    if (f.eddy == EddyForm::coefficient) {
+      o << line("coefficient", num(f.eddy_coefficient), "S m^4, M = coefficient I (or tensor = 3x3)");
+    } else {
+      const Mat3<double>& M = pm.eddy.M;
+      o << line("tensor", "[" + vec(M.row(0), 3) + ", " + vec(M.row(1), 3) + ", " + vec(M.row(2), 3) + "]",
+                "S m^4, symmetric positive semi-definite");
+    }
+  }
   o << "\n[initial]\n";
   if (f.attitude == AttitudeForm::angles_deg) {
     o << line("angles_deg", vec(f.angles_deg), "pitch, yaw, roll (or quaternion = [w, x, y, z], q_OB)");
@@ -119,6 +142,15 @@ std::string scenario_to_toml(const Scenario& sc) {
   o << line("duration", num(sc.run.duration), "s, a whole number of output intervals");
   o << line("output_every", num(sc.run.output_every), "s, a whole number of steps");
   o << line("scalar", std::string("\"") + scalar_name(sc.run.scalar) + "\"", "\"double\" or \"float\" (optional, double)");
+  const SettleSettings& st = sc.settle;
+  if (st.present) {
+    o << "\n[settle]                                 # attsim settle (optional table and keys)\n";
+    if (st.has_body_axis) o << line("body_axis", vec(st.body_axis), "body axes (default: the magnet's direction)");
+    o << line("target", st.target_is_field ? std::string("\"field\"") : vec(st.target_O),
+              "\"field\" or [x, y, z] in orbital axes");
+    o << line("threshold_deg", num(st.threshold_deg), "deg");
+    if (st.has_window) o << line("window", num(st.window_s), "s (default: one orbital period)");
+  }
   return o.str();
 }
 
