@@ -71,3 +71,30 @@ attsim_cli_case(compare_without_python ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/
 attsim_cli_case(converge_json ARGS converge ${CMAKE_CURRENT_SOURCE_DIR}/converge.toml --halvings 3 --json
   --no-plot --out-dir ${work}/converge
   OPTIONS "-DJSON_LENGTHS=dt=4\\;max_angle_error_rad=4\\;order=3" -DCSV=${work}/converge/converge.csv -DCSV_ROWS=4)
+
+# Passive magnetics (docs/passive_magnetic.md). simulate: four rods add rod1_B … rod4_B after energy.
+attsim_cli_case(simulate_rods_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml -o ${work}/rods/run.csv
+  OPTIONS -DCSV=${work}/rods/run.csv
+          "-DCSV_HEADER=t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy,rod1_B,rod2_B,rod3_B,rod4_B"
+          -DCSV_ROWS=61 -DCLEAN_DIR=${work}/rods)
+# The printed scenario with rods loads back and prints identically.
+attsim_cli_case(print_rods ARGS scenario --check ${PROJECT_SOURCE_DIR}/host/examples/csswe.toml
+  OPTIONS -DSTDOUT_FILE=${work}/csswe.toml "-DSTDOUT_MATCH=\\[\\[torques\\.hysteresis_rod\\]\\]")
+attsim_cli_case(print_rods_loads_back ARGS scenario --check ${work}/csswe.toml
+  OPTIONS -DSTDOUT_FILE=${work}/csswe_again.toml)
+set_tests_properties(host_cli_print_rods_loads_back PROPERTIES DEPENDS host_cli_print_rods)
+add_test(NAME host_cli_print_rods_identical
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/csswe.toml ${work}/csswe_again.toml)
+set_tests_properties(host_cli_print_rods_identical PROPERTIES DEPENDS host_cli_print_rods_loads_back)
+# compare: the firmware's rods against the reference's within the default tolerance.
+attsim_cli_case(compare_rods ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot
+  --out-dir ${work}/compare_rods
+  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;reference.self_check_angle_rad\\;pass" "-DSTDOUT_MATCH=\"pass\": true")
+# settle: a slow release settles (and the run stops there); a 600 s tumble does not, with null times.
+attsim_cli_case(settle_json ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --json --no-plot -q
+  -o ${work}/settle/settle.png
+  OPTIONS "-DJSON_KEYS=settled\\;settle_time_s\\;final_angle_deg\\;max_angle_after_settle_deg\\;final_rate_rad_s"
+          "-DSTDOUT_MATCH=\"settled\": true" -DCSV=${work}/settle/settle.csv)
+attsim_cli_case(settle_not_settled ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot -q
+  -o ${work}/unsettled/settle.png
+  OPTIONS "-DSTDOUT_MATCH=\"settled\": false,[^}]*\"settle_time_s\": null,[^}]*\"max_angle_after_settle_deg\": null")
