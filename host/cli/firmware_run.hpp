@@ -5,7 +5,8 @@
 // currents runs the passive-magnetic set, Simulator<T, PassiveMagneticModels<T, 8>> (the C API's
 // attsim_passive_sim_*), any other the standard set. The sink, which must accept either simulator
 // (a generic lambda), sees it at report k = 0, 1, …, n (time k · output_every; the simulator's own clock
-// is t0 + ticks·dt in T).
+// is t0 + ticks·dt in T). Between calls to step() the run polls interrupt_signal() and stops,
+// reporting it, when a signal asked it to.
 #pragma once
 
 #include <cstdint>
@@ -13,15 +14,20 @@
 #include <type_traits>
 
 #include "attsim/sim/simulator.hpp"
+#include "cli/interrupt.hpp"
 #include "scenario/params_cast.hpp"
 #include "scenario/scenario.hpp"
 
 namespace attsim::cli {
 
+/// Steps per call to Simulator::step between two polls of interrupt_signal() (well under a second).
+inline constexpr std::uint32_t kStepsPerInterruptPoll = 1u << 16;
+
 /// Outcome of a firmware run.
 struct FirmwareRunStatus {
   Status status = Status::ok;  //!< ok, or the firmware's error
-  std::uint64_t report = 0;    //!< last report index reached (on error: the one at which it stopped)
+  std::uint64_t report = 0;    //!< last report reached (on error or interrupt: the one at which it stopped)
+  bool interrupted = false;    //!< a signal asked to stop (interrupt.hpp); status is then ok
 };
 
 /// The passive-magnetic simulator of a scenario's scalar T.
@@ -58,7 +64,12 @@ FirmwareRunStatus run_firmware_with(const host::Scenario& s, Sink&& sink, Progre
   for (std::uint64_t k = 1; k <= reports; ++k) {
     std::uint64_t left = per;
     while (left > 0) {
-      const std::uint32_t n = static_cast<std::uint32_t>(left < Sim::max_steps_per_call ? left : Sim::max_steps_per_call);
+      if (interrupt_signal() != 0) {
+        r.report = k;
+        r.interrupted = true;
+        return r;
+      }
+      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerInterruptPoll ? left : kStepsPerInterruptPoll);
       r.status = sim.step(n);
       if (r.status != Status::ok) {
         r.report = k;

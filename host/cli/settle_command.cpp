@@ -22,6 +22,7 @@
 #include "attsim/core/constants.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/firmware_run.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/json_writer.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plots.hpp"
@@ -81,6 +82,7 @@ void run_settle(const SettleOptions& o) {
     r = run_firmware<double>(s, sink, progress);
   }
   bar.finish();
+  if (r.interrupted) fail_if_interrupted("settle");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (r.status != Status::ok) {
     fail("settle", std::string("the firmware stopped at report ") + std::to_string(r.report) + ": " +
@@ -100,6 +102,7 @@ void run_settle(const SettleOptions& o) {
   });
   std::string note;
   const bool plotted = o.plot && draw_plot("plot_settle.py", csv, o.png, note);
+  fail_if_interrupted("settle", "written: " + csv + (plotted ? " and " + o.png : std::string(" (no plot)")));
 
   if (o.json) {
     JsonObject j;
