@@ -3,12 +3,14 @@ set(firmware_tests
   core/status_test
   math/quaternion_test
   math/angles_test
+  math/quarter_wave_test
   orbit/circular_orbit_test
   field/dipole_field_test
   torques/gravity_gradient_test
   torques/permanent_dipole_test
   torques/induced_magnetization_test
   torques/aerodynamic_drag_test
+  torques/hysteresis_rods_test
   dynamics/jacobi_integral_test
   integrators/rk4_order_test
   sim/simulator_params_test
@@ -16,6 +18,7 @@ set(firmware_tests
   sim/invariants_test
   sim/sign_sensitivity_test
   sim/open_model_test
+  sim/passive_magnetic_test
 )
 foreach(t IN LISTS firmware_tests)
   string(REPLACE "/" "_" name "firmware_${t}")
@@ -33,3 +36,4 @@ set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+attsim_add_test(firmware_c_api_passive_c_api_test c_api/passive_c_api_test.cpp)
