@@ -23,6 +23,7 @@
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
 #include "scenario/params_cast.hpp"
+#include "scenario/scenario_table.hpp"
 #include "status_message.hpp"
 
 namespace attsim::host {
@@ -548,6 +549,20 @@ LoadResult parse_scenario(std::string_view text, std::string_view source_name) n
     return failure(std::string(source_name) + ": out of memory while reading the scenario", "");
   } catch (const std::exception& e) {
     return failure(std::string(source_name) + ": " + e.what(), "");
+  } catch (...) {
+    return failure(std::string(source_name) + ": unexpected error while reading the scenario", "");
+  }
+}
+
+LoadResult load_scenario_table(const toml::table& root, std::string_view source_name) noexcept {
+  try {
+    const std::string source(source_name.empty() ? std::string_view("<scenario>") : source_name);
+    Context ctx(source);
+    LoadResult r;
+    r.scenario = read_root(ctx, root, source);
+    return r;
+  } catch (const ScenarioError& e) {
+    return failure(e.message, e.key);
   } catch (...) {
     return failure(std::string(source_name) + ": unexpected error while reading the scenario", "");
   }
