@@ -145,21 +145,24 @@ std::optional<Metric> metric_of(const std::string& s) {
 
 SettleSpec read_settle(const Table& t) {
   SettleSpec s;
-  s.body_axis_B = t.unit_vector(t.require("body_axis"), t.key("body_axis"));
-  const toml::node& target = t.require("target");
-  if (target.is_string()) {
-    if (target.as_string()->get() != "field") t.fail(target.source(), t.key("target"), "expected \"field\" or a direction [x, y, z] in the orbital frame");
-    s.target_is_field = true;
-  } else {
-    s.target_is_field = false;
-    s.target_O = t.unit_vector(target, t.key("target"));
+  if (const toml::node* n = t.find("body_axis")) s.body_axis_B = t.unit_vector(*n, t.key("body_axis"));
+  if (const toml::node* target = t.find("target")) {
+    if (target->is_string()) {
+      if (target->as_string()->get() != "field") {
+        t.fail(target->source(), t.key("target"), "expected \"field\" or a direction [x, y, z] in the orbital frame");
+      }
+    } else {
+      s.target_O = t.unit_vector(*target, t.key("target"));
+    }
   }
-  s.threshold_deg = t.number("threshold_deg");
-  if (!(s.threshold_deg > 0.0 && s.threshold_deg < 180.0)) {
-    t.fail(t.require("threshold_deg").source(), t.key("threshold_deg"), "must be in (0, 180) [deg], got " + number_text(s.threshold_deg));
+  s.threshold_deg = t.number_opt("threshold_deg");
+  if (s.threshold_deg && !(*s.threshold_deg > 0.0 && *s.threshold_deg < 180.0)) {
+    t.fail(t.find("threshold_deg")->source(), t.key("threshold_deg"), "must be in (0, 180) [deg], got " + number_text(*s.threshold_deg));
   }
-  s.window_s = t.number("window_s");
-  if (!(s.window_s >= 0.0)) t.fail(t.require("window_s").source(), t.key("window_s"), "must be >= 0 [s]");
+  s.window_s = t.number_opt("window_s");
+  if (s.window_s && !(*s.window_s >= 0.0)) {
+    t.fail(t.find("window_s")->source(), t.key("window_s"), "must be >= 0 [s], got " + number_text(*s.window_s));
+  }
   s.stop_when_settled = t.boolean_or("stop_when_settled", true);
   return s;
 }
@@ -214,6 +217,10 @@ CampaignSpec read_root(const std::string& source, const toml::table& root) {
   if (scenario.empty()) c.fail(c.require("scenario").source(), "campaign.scenario", "must name the base scenario file");
   const std::filesystem::path base = std::filesystem::path(source).parent_path();
   spec.scenario_path = std::filesystem::path(scenario).is_absolute() ? scenario : (base / scenario).lexically_normal().string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(spec.scenario_path, ec)) {
+    c.fail(c.require("scenario").source(), "campaign.scenario", "no base scenario file " + spec.scenario_path);
+  }
   spec.runs = c.count("runs", 1);
   spec.seed = c.count("seed", 0);
   if (const toml::node* s = root.get("settle")) {
@@ -232,13 +239,10 @@ CampaignSpec read_root(const std::string& source, const toml::table& root) {
         for (Metric x : kAllMetrics) names += (names.empty() ? "" : ", ") + std::string(metric_name(x));
         c.fail(e.source(), "campaign.metrics", "unknown metric (known: " + names + ")");
       }
-      if (needs_settle(*metric) && !spec.settle) {
-        c.fail(e.source(), "campaign.metrics", std::string("'") + metric_name(*metric) + "' needs a [settle] table");
-      }
       wanted[static_cast<std::size_t>(*metric)] = true;
     }
   } else {
-    for (Metric x : kAllMetrics) wanted[static_cast<std::size_t>(x)] = spec.settle.has_value() || !needs_settle(x);
+    wanted.assign(kAllMetrics.size(), true);
   }
   for (Metric x : kAllMetrics)
     if (wanted[static_cast<std::size_t>(x)]) spec.metrics.push_back(x);
@@ -281,8 +285,6 @@ const char* metric_name(Metric m) noexcept {
   }
   return "?";
 }
-
-bool needs_settle(Metric m) noexcept { return m != Metric::max_rate_rad_s && m != Metric::energy_drift; }
 
 CampaignLoad parse_campaign(std::string_view text, const std::string& source) noexcept {
   try {

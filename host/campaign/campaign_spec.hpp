@@ -1,8 +1,8 @@
 // campaign_spec.hpp — a Monte Carlo campaign file (TOML), read strictly.
 //
 //   [campaign]   scenario (base scenario, relative to the campaign file), runs, seed, metrics (optional)
-//   [settle]     optional: body_axis, target ("field" or a unit vector in the orbital frame),
-//                threshold_deg, window_s, stop_when_settled (optional, true)
+//   [settle]     optional, each key too: body_axis, target ("field" or a direction in the orbital
+//                frame), threshold_deg, window_s, stop_when_settled
 //   [[dispersion]] key, distribution = normal (sigma, mean optional) | uniform (low, high) |
 //                uniform_rotation (key initial.attitude; cone_deg optional) |
 //                uniform_direction (a 3-vector key; cone_deg optional)
@@ -45,16 +45,14 @@ inline constexpr std::array<Metric, 6> kAllMetrics = {Metric::settled,         M
 /// The metric's column name.
 const char* metric_name(Metric m) noexcept;
 
-/// True for the metrics that need a [settle] criterion (all but max_rate_rad_s and energy_drift).
-bool needs_settle(Metric m) noexcept;
-
-/// The [settle] table: when a body axis counts as settled on its target.
+/// The [settle] table: when a body axis counts as settled on its target. Each key is optional; an
+/// absent one takes the value of the run's default criterion (host/analysis/settling.hpp: the magnet's
+/// direction, the field, 10°, one orbital period).
 struct SettleSpec {
-  std::array<double, 3> body_axis_B{0.0, 0.0, 1.0};  //!< [-] unit body axis
-  bool target_is_field = true;                       //!< the local field direction, else target_O
-  std::array<double, 3> target_O{0.0, 0.0, 1.0};     //!< [-] unit vector in the orbital frame
-  double threshold_deg = 0.0;                        //!< [deg] settled below this angle ...
-  double window_s = 0.0;                             //!< [s] ... for this long
+  std::optional<std::array<double, 3>> body_axis_B;  //!< [-] unit body axis
+  std::optional<std::array<double, 3>> target_O;     //!< [-] unit vector in the orbital frame; absent: the field
+  std::optional<double> threshold_deg;               //!< [deg] settled below this angle ...
+  std::optional<double> window_s;                    //!< [s] ... for this long
   bool stop_when_settled = true;                     //!< end the run once settled
 };
 
@@ -65,7 +63,7 @@ struct CampaignSpec {
   std::uint64_t runs = 0;                 //!< number of runs (indices 0 … runs − 1)
   std::uint64_t seed = 0;                 //!< the campaign seed
   std::vector<Metric> metrics;            //!< columns reported, in kAllMetrics order
-  std::optional<SettleSpec> settle;       //!< the settle criterion, when given
+  SettleSpec settle;                      //!< the settle criterion ([settle], or the defaults)
   std::vector<Dispersion> dispersions;    //!< in file order (the index keys the random stream)
 };
 

@@ -10,6 +10,19 @@ if(NOT ATTSIM_CLI11_INCLUDE_DIR)
   message(FATAL_ERROR "attsim: CLI11 not found (Debian: apt-get install libcli11-dev)")
 endif()
 
+# The build's version and git revision (host/src/version.hpp). The header behind it is refreshed at every
+# build by write_revision.cmake and rewritten only when the revision changes.
+find_package(Git QUIET)
+set(attsim_revision_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(attsim_build_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${attsim_revision_dir}/attsim_build_revision.h
+          -DVERSION=${PROJECT_VERSION} "-DGIT=${GIT_EXECUTABLE}" -P ${PROJECT_SOURCE_DIR}/host/src/write_revision.cmake
+  BYPRODUCTS ${attsim_revision_dir}/attsim_build_revision.h VERBATIM)
+add_library(attsim_host_version STATIC ${PROJECT_SOURCE_DIR}/host/src/version.cpp)
+add_dependencies(attsim_host_version attsim_build_revision)
+target_include_directories(attsim_host_version PUBLIC ${PROJECT_SOURCE_DIR}/host/src PRIVATE ${attsim_revision_dir})
+target_compile_options(attsim_host_version PRIVATE ${ATTSIM_WARNINGS})
+
 add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp progress_bar.cpp output_files.cpp json_writer.cpp
             plots.cpp comparison.cpp convergence.cpp)
 target_include_directories(attsim_host_cli PUBLIC ${PROJECT_SOURCE_DIR}/host ${ATTSIM_CLI11_INCLUDE_DIR})

@@ -16,6 +16,7 @@ void add_converge_command(CLI::App& app);  // converge_command.cpp
 void add_equilibria_command(CLI::App& app);  // host/equilibria/cli/equilibria_command.cpp
 void add_map_command(CLI::App& app);         // host/equilibria/cli/map_command.cpp
 void add_branches_command(CLI::App& app);    // host/equilibria/cli/branches_command.cpp
+void add_campaign_command(CLI::App& app);    // host/campaign/cli/campaign_command.cpp
 }  // namespace attsim::cli
 
 namespace {
@@ -34,6 +35,7 @@ int run(int argc, char** argv) {
   attsim::cli::add_equilibria_command(app);
   attsim::cli::add_map_command(app);
   attsim::cli::add_branches_command(app);
+  attsim::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,8 +15,15 @@ class ProgressBar {
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
-  /// Reports `done` of `total` units of work (redraws at most ten times a second).
-  void update(std::uint64_t done, std::uint64_t total);
+  /// Reports `done` of `total` units of work (redraws at most ten times a second); `detail`, when
+  /// given, follows the percentage (e.g. "12/50 runs, 1 failed, ETA 0:42").
+  void update(std::uint64_t done, std::uint64_t total, const std::string& detail = std::string());
+
+  /// The estimated time left after `done` of `total` in `elapsed_s`, as "ETA m:ss" ("ETA --" at 0).
+  static std::string eta(std::uint64_t done, std::uint64_t total, double elapsed_s);
+
+  /// Seconds since the bar was made.
+  double elapsed_s() const;
 
   /// Erases the bar (also done by the destructor).
   void finish();

@@ -1,0 +1,297 @@
+// campaign_command.cpp — `attsim campaign CAMPAIGN.toml [-o DIR] [--threads N] [--resume] [--runs A:B]
+// [--rerun K -o run.csv]`: a Monte Carlo campaign over dispersions of a base scenario (docs/campaigns.md).
+//
+// One process: the runs spread over a std::thread pool. Under an MPI launcher (mpirun, srun) with a
+// binary built with MPI: rank r of P takes every P-th run still to do (static, no master rank; each
+// rank's threads share its runs dynamically), rank 0 decides what is to do and merges at the end. Every
+// worker appends to its own shard; summary.csv and manifest.json are written by rank 0 from the shards.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+
+#include "campaign/campaign_dir.hpp"
+#include "campaign/campaign_spec.hpp"
+#include "campaign/dispersion.hpp"
+#include "campaign/engine.hpp"
+#include "campaign/mpi_world.hpp"
+#include "campaign/stop_signal.hpp"
+#include "cli/atomic_file.hpp"
+#include "cli/cli_support.hpp"
+#include "cli/plots.hpp"
+#include "cli/progress_bar.hpp"
+#include "cli/trajectory_csv.hpp"
+#include "version.hpp"
+
+namespace attsim::cli {
+namespace {
+
+using namespace attsim::campaign;
+namespace fs = std::filesystem;
+
+constexpr const char* kVerb = "campaign";
+constexpr int kExitInterrupted = 130;  //!< 128 + SIGINT, what a shell reports for an interrupted process
+
+struct CampaignOptions {
+  std::string file;         //!< campaign TOML
+  std::string output;       //!< DIR (or the CSV with --rerun)
+  unsigned threads = 0;     //!< 0: one per core (one per rank under MPI)
+  bool resume = false;
+  std::string runs;         //!< "A:B"
+  long long rerun = -1;     //!< K, or −1
+  bool quiet = false;
+  bool no_plot = false;
+};
+
+bool read_bytes(const std::string& path, std::string& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::ostringstream b;
+  b << in.rdbuf();
+  out = b.str();
+  return !in.bad();
+}
+
+/// [a, b) from "A:B" within [0, runs), or fails.
+std::pair<std::uint64_t, std::uint64_t> parse_range(const std::string& s, std::uint64_t runs) {
+  if (s.empty()) return {0, runs};
+  const std::size_t colon = s.find(':');
+  unsigned long long a = 0, b = 0;
+  char tail = 0;
+  if (colon == std::string::npos || std::sscanf(s.c_str(), "%llu:%llu%c", &a, &b, &tail) != 2 || s[0] == '-' ||
+      s[colon + 1] == '-' || !(a < b) || b > runs) {
+    fail(kVerb, "--runs " + s + ": expected A:B with 0 <= A < B <= " + std::to_string(runs) + " (the runs of the campaign)");
+  }
+  return {a, b};
+}
+
+/// The column each dispersion is plotted against: its value, or its offset angle.
+std::vector<std::pair<std::string, std::string>> plot_columns(const CampaignSpec& spec, const DispersionPlan& plan) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t col = 0;
+  for (const Dispersion& d : spec.dispersions) {
+    switch (d.distribution) {
+      case Distribution::normal:
+      case Distribution::uniform: out.emplace_back(d.key, plan.columns()[col]); col += 1; break;
+      case Distribution::uniform_direction: out.emplace_back(d.key, plan.columns()[col + 3]); col += 4; break;
+      case Distribution::uniform_rotation: out.emplace_back(d.key, plan.columns()[col + 4]); col += 5; break;
+    }
+  }
+  return out;
+}
+
+/// `--rerun K -o run.csv`: run K again, its trajectory to the CSV, its summary row to standard output.
+void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionPlan& plan, const SummaryTable& table) {
+  if (o.rerun < 0 || static_cast<std::uint64_t>(o.rerun) >= spec.runs) {
+    fail(kVerb, "--rerun " + std::to_string(o.rerun) + ": the campaign has runs 0 to " + std::to_string(spec.runs - 1));
+  }
+  if (o.output.empty()) fail(kVerb, "--rerun needs -o FILE.csv for the run's trajectory");
+  const auto k = static_cast<std::uint64_t>(o.rerun);
+  const std::vector<double> drawn = plan.draw(k);
+  const host::LoadResult r = plan.scenario(drawn, spec.scenario_path + " (run " + std::to_string(k) + ")");
+  if (!r.ok()) fail(kVerb, "run " + std::to_string(k) + " is invalid: " + r.error);
+  AtomicFile file;
+  if (!file.open(o.output)) fail(kVerb, file.error());
+  std::fputs(kTrajectoryHeader, file.stream());
+  auto sink = [&](const auto& sim) { write_trajectory_row(file.stream(), sim); };
+  const RunOutcome out = r.scenario->run.scalar == host::Scalar::float32
+                             ? run_scenario_as<float>(*r.scenario, spec.settle, nullptr, sink)
+                             : run_scenario_as<double>(*r.scenario, spec.settle, nullptr, sink);
+  if (!file.commit()) fail(kVerb, file.error());
+  std::printf("%s\n%s\n", table.header().c_str(), table.row(k, out, drawn).c_str());
+  std::fflush(stdout);
+}
+
+/// Rank 0: checks DIR against the campaign, writes the manifest, returns the runs to do in [a, b).
+std::vector<std::uint64_t> prepare(const CampaignOptions& o, const std::string& dir, const Manifest& base_manifest,
+                                   const SummaryTable& table, std::pair<std::uint64_t, std::uint64_t> range,
+                                   std::string& error) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    error = dir + ": cannot create the output directory (" + ec.message() + ")";
+    return {};
+  }
+  std::string c_sha, s_sha;
+  const bool had = read_manifest_hashes(dir, c_sha, s_sha, error);
+  if (!error.empty()) return {};
+  if (had) {
+    if (c_sha != base_manifest.campaign_sha256) {
+      error = dir + " holds a campaign whose file differed (" + base_manifest.campaign_file + " has changed since; SHA-256 " +
+              c_sha.substr(0, 12) + "… then, " + base_manifest.campaign_sha256.substr(0, 12) + "… now): not resumed";
+      return {};
+    }
+    if (s_sha != base_manifest.scenario_sha256) {
+      error = dir + " holds a campaign whose base scenario differed (" + base_manifest.scenario_file +
+              " has changed since; SHA-256 " + s_sha.substr(0, 12) + "… then, " + base_manifest.scenario_sha256.substr(0, 12) +
+              "… now): not resumed";
+      return {};
+    }
+    if (!o.resume) {
+      error = dir + " holds this campaign already: --resume runs what is missing, or choose another -o";
+      return {};
+    }
+  } else {
+    std::error_code e2;
+    if (fs::exists(fs::path(dir) / "shards", e2)) {
+      error = dir + "/shards exists without a manifest.json: not a directory this campaign wrote";
+      return {};
+    }
+  }
+  ShardContents c;
+  if (!read_shards(dir, table.header(), c, error)) return {};
+  Manifest m = base_manifest;
+  m.done = done_ranges(c.rows);
+  m.failed = c.failed;
+  if (!write_manifest(dir, m, error)) return {};
+  std::vector<std::uint64_t> todo;
+  for (std::uint64_t i = range.first; i < range.second; ++i)
+    if (!c.rows.count(i)) todo.push_back(i);
+  return todo;
+}
+
+std::string encode(const std::vector<std::uint64_t>& v) {
+  std::string s;
+  for (std::uint64_t x : v) s += std::to_string(x) + "\n";
+  return s;
+}
+
+std::vector<std::uint64_t> decode(const std::string& s) {
+  std::vector<std::uint64_t> v;
+  std::istringstream in(s);
+  unsigned long long x = 0;
+  while (in >> x) v.push_back(x);
+  return v;
+}
+
+void campaign(const CampaignOptions& o) {
+  MpiWorld world;
+  const bool root = world.rank() == 0;
+  // Every rank reads the same files; only rank 0 speaks.
+  auto fail_all = [&](const std::string& why, int code = kExitFailure) {
+    if (root) fail(kVerb, why, code);
+    throw CLI::RuntimeError(code);
+  };
+  const CampaignLoad load = load_campaign_file(o.file);
+  if (!load.ok()) fail_all(load.error);
+  const CampaignSpec& spec = *load.spec;
+  std::string campaign_bytes, scenario_bytes, error;
+  if (!read_bytes(spec.path, campaign_bytes)) fail_all(spec.path + ": cannot read the campaign file");
+  if (!read_bytes(spec.scenario_path, scenario_bytes)) {
+    fail_all(spec.path + ": key 'campaign.scenario': cannot read the base scenario " + spec.scenario_path);
+  }
+  const std::optional<DispersionPlan> plan = DispersionPlan::make(spec, scenario_bytes, error);
+  if (!plan) fail_all(error);
+  const SummaryTable table(plan->columns(), spec.metrics);
+  if (o.rerun >= 0) {
+    if (root) rerun(o, spec, *plan, table);
+    return;
+  }
+  const std::string dir = o.output.empty() ? "out/campaign" : o.output;
+  const auto range = parse_range(o.runs, spec.runs);
+  Manifest manifest;
+  manifest.campaign_file = spec.path;
+  manifest.campaign_sha256 = sha256_hex(campaign_bytes);
+  manifest.scenario_file = spec.scenario_path;
+  manifest.scenario_sha256 = sha256_hex(scenario_bytes);
+  manifest.version = host::version();
+  manifest.git_revision = host::git_revision();
+  manifest.seed = spec.seed;
+  manifest.runs = spec.runs;
+  manifest.duration_s = plan->base().run.duration;
+  manifest.dispersions = plot_columns(spec, *plan);
+
+  std::string todo_text = "E";
+  if (root) {
+    const std::vector<std::uint64_t> todo = prepare(o, dir, manifest, table, range, error);
+    todo_text = error.empty() ? "T" + encode(todo) : "E" + error;
+  }
+  world.broadcast(todo_text);
+  if (todo_text[0] == 'E') fail_all(todo_text.substr(1));
+  const std::vector<std::uint64_t> all = decode(todo_text.substr(1));
+  std::vector<std::uint64_t> mine;
+  for (std::size_t i = static_cast<std::size_t>(world.rank()); i < all.size(); i += static_cast<std::size_t>(world.size())) {
+    mine.push_back(all[i]);
+  }
+  const unsigned threads = o.threads > 0 ? o.threads : (world.active() ? 1u : std::max(1u, std::thread::hardware_concurrency()));
+  char host_name[256] = "host";
+  gethostname(host_name, sizeof host_name - 1);
+  const std::string stem = std::string(host_name) + "-" + std::to_string(getpid());
+
+  EngineResult r;
+  {
+    StopOnSignal stop;
+    ProgressBar bar("campaign", root && !o.quiet);
+    const CampaignWork work{spec, *plan, table};
+    const std::uint64_t total = mine.size();
+    r = run_campaign_runs(work, mine, threads, Schedule::dynamic, dir, stem, StopOnSignal::flag(),
+                          [&](std::uint64_t done, std::uint64_t failed) {
+                            bar.update(done, total,
+                                       std::to_string(done) + "/" + std::to_string(total) + " runs" +
+                                           (world.active() ? " on rank 0" : "") + ", " + std::to_string(failed) +
+                                           " failed, " + ProgressBar::eta(done, total, bar.elapsed_s()));
+                          });
+    bar.finish();
+  }
+  if (!r.error.empty()) std::fprintf(stderr, "attsim campaign: %s\n", r.error.c_str());
+  const std::uint64_t errors = world.sum(r.error.empty() ? 0 : 1);
+  const std::uint64_t interrupted = world.sum(r.interrupted ? 1 : 0);
+  world.barrier();
+  if (!root) {
+    if (errors > 0) throw CLI::RuntimeError(kExitFailure);
+    if (interrupted > 0) throw CLI::RuntimeError(kExitInterrupted);
+    return;
+  }
+  ShardContents c;
+  if (!read_shards(dir, table.header(), c, error)) fail(kVerb, error);
+  manifest.done = done_ranges(c.rows);
+  manifest.failed = c.failed;
+  if (!write_manifest(dir, manifest, error)) fail(kVerb, error);
+  if (!write_summary(dir, table.header(), c, error)) fail(kVerb, error);
+  const std::string counts = std::to_string(c.rows.size()) + " of " + std::to_string(spec.runs) + " runs recorded (" +
+                             std::to_string(c.failed) + " not ok) in " + dir;
+  if (errors > 0) fail(kVerb, "a worker could not write its shard; " + counts);
+  if (interrupted > 0) {
+    const int sig = StopOnSignal::signal_number();
+    fail(kVerb, std::string("interrupted by ") + (sig == 15 ? "SIGTERM" : "SIGINT") + "; " + counts +
+                    "; --resume runs the rest", kExitInterrupted);
+  }
+  if (!o.no_plot && !c.rows.empty()) {
+    std::string note;
+    const std::string csv = (fs::path(dir) / "summary.csv").string();
+    if (!draw_plot("campaign_summary.py", csv, (fs::path(dir) / "summary.png").string(), note)) {
+      std::fprintf(stderr, "attsim campaign: %s\n", note.c_str());
+    }
+  }
+  std::printf("attsim campaign: %s\n", counts.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void add_campaign_command(CLI::App& app) {
+  auto o = std::make_shared<CampaignOptions>();
+  const std::string mpi = MpiWorld::built_with_mpi()
+                              ? "MPI: built with MPI; under mpirun or srun each rank takes its share of the runs."
+                              : "MPI: not available (built without MPI): threads on one machine only.";
+  CLI::App* sub = app.add_subcommand(
+      "campaign", "Run a Monte Carlo campaign over dispersions of a base scenario (docs/campaigns.md). " + mpi);
+  sub->add_option("campaign", o->file, "Campaign file (TOML)")->required();
+  sub->add_option("-o,--output", o->output, "Output directory (default out/campaign); with --rerun, the run's CSV");
+  sub->add_option("--threads", o->threads, "Worker threads (default: one per core; one per rank under MPI)")
+      ->check(CLI::Range(1u, 4096u));
+  sub->add_flag("--resume", o->resume, "Run only what the output directory lacks (refused if the files changed)");
+  sub->add_option("--runs", o->runs, "Only runs A to B-1, as A:B");
+  sub->add_option("--rerun", o->rerun, "Run K again: its trajectory to -o FILE.csv, its summary row to stdout");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
+  sub->add_flag("--no-plot", o->no_plot, "Do not draw summary.png");
+  sub->callback([o] { campaign(*o); });
+}
+
+}  // namespace attsim::cli

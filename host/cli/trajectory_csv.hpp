@@ -1,0 +1,34 @@
+// trajectory_csv.hpp — contract 2's trajectory CSV: the header and one row per report.
+//
+// Columns: t, qw, qx, qy, qz, alpha_deg, beta_deg, gamma_deg, wx, wy, wz, energy, with q = q_OB,
+// w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty). Numbers carry
+// the run scalar's round-trip precision (9 digits for float, 17 for double).
+#pragma once
+
+#include <cstdio>
+
+#include "attsim/core/constants.hpp"
+#include "attsim/sim/simulator.hpp"
+
+namespace attsim::cli {
+
+/// The header line, with its newline.
+inline constexpr const char* kTrajectoryHeader = "t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy\n";
+
+/// One row of the simulator's current state.
+template <typename T> void write_trajectory_row(std::FILE* f, const Simulator<T>& sim) {
+  const int digits = sizeof(T) == sizeof(float) ? 9 : 17;
+  const double r2d = 180.0 / Constants<double>::pi;
+  const Vec4<T> q = sim.q_OB();
+  const Vec3<T> a = sim.angles();
+  const Vec3<T> w = sim.omega_BN_B();
+  std::fprintf(f, "%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,", digits, double(sim.time()), digits,
+               double(q(0)), digits, double(q(1)), digits, double(q(2)), digits, double(q(3)), digits,
+               double(a(0)) * r2d, digits, double(a(1)) * r2d, digits, double(a(2)) * r2d, digits, double(w(0)),
+               digits, double(w(1)), digits, double(w(2)));
+  T e = T(0);
+  if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+  std::fputc('\n', f);
+}
+
+}  // namespace attsim::cli

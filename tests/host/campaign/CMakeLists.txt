@@ -1,0 +1,31 @@
+# tests/host/campaign — Monte Carlo campaigns: the sampler against closed-form CDFs (Kolmogorov–Smirnov),
+# drawn values reaching the scenario, and `attsim campaign` end to end (campaign_cli_test.py): byte
+# identity across threads, --runs splits, resume and MPI ranks; reruns; invalid runs; bad campaign files.
+attsim_add_test(host_campaign_sampler_test sampler_test.cpp LIBS attsim_host_campaign)
+attsim_add_test(host_campaign_dispersion_test dispersion_test.cpp LIBS attsim_host_campaign)
+foreach(t host_campaign_sampler_test host_campaign_dispersion_test)
+  target_compile_definitions(${t} PRIVATE ATTSIM_CAMPAIGN_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
+
+if(TARGET attsim)
+  set(driver ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_test.py)
+  set(common --attsim $<TARGET_FILE:attsim> --src ${CMAKE_CURRENT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work)
+  foreach(c threads splits resume_refused interrupt rerun invalid_runs help)
+    add_test(NAME host_campaign_cli_${c} COMMAND /usr/bin/python3 ${driver} ${c} ${common})
+  endforeach()
+  file(GLOB bad_files ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.toml)
+  foreach(f IN LISTS bad_files)
+    get_filename_component(stem ${f} NAME_WE)
+    add_test(NAME host_campaign_cli_rejects_${stem} COMMAND /usr/bin/python3 ${driver} bad_file ${common} --file ${f})
+  endforeach()
+  # MPI ranks (when attsim is built with MPI): Open MPI refuses root unless told, and -np 3 on two cores
+  # needs --oversubscribe; the driver passes both.
+  get_property(mpiexec GLOBAL PROPERTY ATTSIM_CAMPAIGN_MPIEXEC)
+  if(mpiexec)
+    foreach(np 1 2 3)
+      add_test(NAME host_campaign_cli_mpi_np${np} COMMAND /usr/bin/python3 ${driver} mpi ${common} --mpiexec ${mpiexec} --np ${np})
+      set_tests_properties(host_campaign_cli_mpi_np${np} PROPERTIES
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2)
+    endforeach()
+  endif()
+endif()
