@@ -56,7 +56,7 @@ bench-build: deps
 	./.ci/install-deps bench
 	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
 	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
-	  attsim_bench_work_precision attsim_insn_count
+	  attsim_bench_work_precision attsim_insn_count attsim_bench_campaign attsim
 	cmake -S host/bench/target -B build/bench-m4f --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
 	  -DATTSIM_BENCH_SCALAR=float
 	cmake --build build/bench-m4f -j $(JOBS)

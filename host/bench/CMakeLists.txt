@@ -36,3 +36,11 @@ target_compile_options(attsim_bench_work_precision PRIVATE ${ATTSIM_WARNINGS})
 add_executable(attsim_bench_flops flop_count.cpp)
 target_link_libraries(attsim_bench_flops PRIVATE attsim_bench_common)
 target_compile_options(attsim_bench_flops PRIVATE ${ATTSIM_WARNINGS})
+
+# attsim_bench_campaign: campaign throughput (threads, schedules, per-run overhead); bench_report.py adds
+# mpirun -np 1/2 of the attsim binary when it was built with MPI.
+if(TARGET attsim_host_campaign_cli)
+  add_executable(attsim_bench_campaign campaign_bench.cpp)
+  target_link_libraries(attsim_bench_campaign PRIVATE attsim_host_campaign_cli)
+  target_compile_options(attsim_bench_campaign PRIVATE ${ATTSIM_WARNINGS})
+endif()

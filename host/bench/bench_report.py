@@ -18,9 +18,11 @@ import json
 import os
 import platform
 import statistics
+import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
 FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
@@ -124,6 +126,58 @@ def table(title, header, rows):
         print("  ".join(str(x).rjust(w) if i else str(x).ljust(w) for i, (x, w) in enumerate(zip(r, widths))))
 
 
+def campaign_bench(host_build, bench_dir, runs):
+    """attsim_bench_campaign over the example campaign, and `mpirun -np 1/2 attsim campaign` when built with MPI."""
+    name = "host/examples/campaign/tumble_campaign.toml"
+    exe = os.path.join(bench_dir, "attsim_bench_campaign")
+    _, b = run_json(lambda out: [exe, name, str(runs), out])
+    o, full = b["overhead"], b["full_runs"]
+    steps = full["steps"]
+    c = {"campaign": name, "runs": runs, "steps_per_run": o["steps_per_run"], "commands": {"bench": f"{exe} {name} {runs} OUT"},
+         "simulation_us_per_run": o["simulation_us_per_run"],
+         "overhead_us_per_run": o["setup_us_per_run"] + o["summary_us_per_run"], "overhead_fraction": o["overhead_fraction"],
+         "schedule": {"full_static_s": full["threads2_static_s"], "full_dynamic_s": full["threads2_dynamic_s"],
+                      "early_static_s": b["early_stop"]["threads2_static_s"],
+                      "early_dynamic_s": b["early_stop"]["threads2_dynamic_s"]}}
+
+    def figures(wall, cores, base=None, n=runs, n_steps=steps):
+        return {"wall_s": round(wall, 4), "runs_per_s": n / wall, "steps_per_s_per_core": n_steps / wall / cores,
+                "speedup": (base / wall) if base else 1.0}
+
+    c["threads1"] = figures(full["threads1_s"], 1)
+    c["threads2"] = figures(full["threads2_dynamic_s"], 2, full["threads1_s"])
+    attsim = os.path.join(host_build, "bin", "attsim")
+    mpirun = shutil.which("mpirun")
+    help_text = run([attsim, "campaign", "--help"]).stdout
+    if mpirun and "built with MPI" in help_text:
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        # Whole processes, the launcher's start-up included: enough runs (all of the example, full length
+        # with --threads 1 per rank) that the start-up is small against them.
+        walls, mpi_runs = {}, 200
+        for np_ in (1, 2):
+            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", name, "--runs", f"0:{mpi_runs}",
+                   "--threads", "1", "-q", "--no-plot", "-o", "OUT"]
+            c["commands"][f"mpi_np{np_}"] = " ".join(cmd)
+            best = []
+            for _ in range(3):
+                with tempfile.TemporaryDirectory() as d:
+                    cmd[-1] = os.path.join(d, "out")
+                    t0 = time.monotonic()
+                    run(cmd, env=env)
+                    best.append(time.monotonic() - t0)
+            walls[np_] = sorted(best)[1]
+        c["mpi_runs"] = mpi_runs
+        for np_ in (1, 2):  # steps are not counted across processes: runs/s only
+            c[f"mpi_np{np_}"] = {"wall_s": round(walls[np_], 4), "runs_per_s": mpi_runs / walls[np_],
+                                 "runs_per_s_per_core": mpi_runs / walls[np_] / np_, "speedup": walls[1] / walls[np_]}
+    c["goals"] = {"two_threads_ge_1.8x_one": {"value": round(c["threads2"]["speedup"], 2), "met": c["threads2"]["speedup"] >= 1.8},
+                  "per_run_overhead_le_2pct": {"value": round(100 * c["overhead_fraction"], 3),
+                                               "met": c["overhead_fraction"] <= 0.02}}
+    if "mpi_np2" in c:
+        c["goals"]["mpirun_np2_ge_1.8x_np1"] = {"value": round(c["mpi_np2"]["speedup"], 2), "met": c["mpi_np2"]["speedup"] >= 1.8}
+    return c
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--host-build", default="build/bench", help="host build directory (ATTSIM_BUILD_BENCH=ON)")
@@ -132,6 +186,7 @@ def main():
     ap.add_argument("--out", default="out/bench.json", help="JSON file to write")
     ap.add_argument("--repetitions", type=int, default=15, help="Google Benchmark repetitions")
     ap.add_argument("--min-time", type=float, default=0.1, help="[s] minimum time per repetition")
+    ap.add_argument("--campaign-runs", type=int, default=40, help="one-orbit runs of the campaign bench")
     a = ap.parse_args()
 
     bench_dir = os.path.join(a.host_build, "host", "bench")
@@ -201,6 +256,11 @@ def main():
         r["target_instructions"] = round(r["steps"] * insns[f"{target}_{r['case']}"])
     result["work_precision"] = wp
 
+    # 5. Campaigns: threads, schedules, per-run overhead; MPI ranks when attsim has MPI.
+    campaign = campaign_bench(a.host_build, bench_dir, a.campaign_runs)
+    result["campaign"] = campaign
+    result["commands"]["campaign"] = campaign.pop("commands")
+
     # Goals of issue 6.
     m4f_all = insns["cortex-m4f_float_all"]
     result["goals"] = {
@@ -247,6 +307,26 @@ def main():
           ["scalar", "dt [s]", "steps", "max error [rad]", "host ms", "target", "target instructions"],
           [[r["scalar"], f"{r['dt_s']:g}", r["steps"], f"{r['max_angle_error_rad']:.2e}", f"{r['host_ms']:.1f}",
             r["target"], f"{r['target_instructions']:.3g}"] for r in wp["rows"]])
+    c = campaign
+    rows = [["1 thread", f"{c['threads1']['runs_per_s']:.1f}", f"{c['threads1']['steps_per_s_per_core']:.3g}", "1.00"],
+            ["2 threads", f"{c['threads2']['runs_per_s']:.1f}", f"{c['threads2']['steps_per_s_per_core']:.3g}",
+             f"{c['threads2']['speedup']:.2f}"]]
+    table(f"campaign: {c['runs']} one-orbit runs of {c['campaign']} ({c['steps_per_run']:.0f} steps each), wall time",
+          ["workers", "runs/s", "steps/s per core", "speedup"], rows)
+    if "mpi_np1" in c:
+        table(f"campaign: mpirun, {c['mpi_runs']} runs, one thread per rank, whole processes (start-up included)",
+              ["ranks", "runs/s", "runs/s per core", "speedup"],
+              [[str(n), f"{c[f'mpi_np{n}']['runs_per_s']:.1f}", f"{c[f'mpi_np{n}']['runs_per_s_per_core']:.1f}",
+                f"{c[f'mpi_np{n}']['speedup']:.2f}"] for n in (1, 2)])
+    table("campaign: static against dynamic distribution on 2 threads (wall s)",
+          ["runs", "static", "dynamic"],
+          [["full length", f"{c['schedule']['full_static_s']:.3f}", f"{c['schedule']['full_dynamic_s']:.3f}"],
+           ["stop once settled", f"{c['schedule']['early_static_s']:.3f}", f"{c['schedule']['early_dynamic_s']:.3f}"]])
+    print(f"campaign: per-run overhead {c['overhead_us_per_run']:.1f} us = {100 * c['overhead_fraction']:.2f} % of a "
+          f"one-orbit run ({c['simulation_us_per_run'] / 1000:.2f} ms)")
+    for name, g in c["goals"].items():
+        print(f"  {name}: {g['value']} -> {'met' if g['met'] else 'NOT met'}")
+
     print("\ngoals (issue 6):")
     for name, g in result["goals"].items():
         figure = g.get("value", g.get("ratio"))
