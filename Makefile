@@ -54,7 +54,8 @@ cross: deps
 # runs what has a pass/fail answer without timing anything: the three implementations must agree, and
 # the flop counter must run.
 .PHONY: bench bench-build bench-check
-bench: bench-build
+bench: bench-build                # the campaign bench's programs build here only (not in make test)
+	cmake --build build/bench -j $(JOBS) --target attsim_bench_campaign attsim
 	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
 
 bench-check: bench-build
@@ -65,7 +66,7 @@ bench-build: deps
 	./.ci/install-deps bench
 	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
 	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
-	  attsim_bench_work_precision attsim_insn_count attsim_bench_campaign attsim
+	  attsim_bench_work_precision attsim_insn_count
 	cmake -S host/bench/target -B build/bench-m4f --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
 	  -DATTSIM_BENCH_SCALAR=float
 	cmake --build build/bench-m4f -j $(JOBS)
