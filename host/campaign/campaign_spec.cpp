@@ -2,6 +2,8 @@
 #include "campaign/campaign_spec.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -24,11 +26,14 @@ std::string where(const std::string& source, const toml::source_region& r) {
   return s.str();
 }
 
+/// The shortest text that reads back to x.
 std::string number_text(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
 }
 
 /// One table of the campaign file: unknown keys refused on entry, typed getters afterwards.

@@ -161,7 +161,7 @@ def case_interrupt(args):
     check("interrupted by SIGINT" in err and "--resume" in err, f"SIGINT message: {err.strip()}")
     m = json.loads(read(os.path.join(out, "manifest.json")))
     recorded = sum(r["end"] - r["first"] for r in m["done"])
-    check(m["complete"] is False and 0 < recorded < 120, f"interrupted manifest: {m['done']}")
+    check(m["complete"] is False and 0 < recorded < 100, f"interrupted manifest: {m['done']}")
     check(len(rows(os.path.join(out, "summary.csv"))) == recorded, "summary.csv holds what the manifest says")
     campaign(args, "interrupt.toml", out, "--resume", "--threads", "2")
     same_summary(args, out, ref, "interrupted, then resumed")

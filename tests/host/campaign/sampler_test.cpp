@@ -111,7 +111,7 @@ TEST(CampaignSampler, DirectionsAreUniformOnTheirCapAndKeepTheBaseLength) {
   for (std::size_t k = 0; k < kN; ++k) {
     const std::vector<double> d = p.draw(k);
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    DOUBLES_EQUAL(0.05, len, 1e-15);  // base dipole [0, 0, 0.05]
+    DOUBLES_EQUAL(0.001, len, 1e-17);  // base dipole [0, 0, 0.001]
     theta[k] = std::atan2(std::hypot(d[0], d[1]), d[2]);
     phi[k] = std::atan2(d[1], d[0]);
     DOUBLES_EQUAL(theta[k] * 180.0 / kPi, d[3], 1e-9);  // the offset column is that angle
