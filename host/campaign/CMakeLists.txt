@@ -23,7 +23,7 @@ if(ATTSIM_WITH_MPI)
   find_package(MPI COMPONENTS C)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/host/cli/CMakeLists.txt)
-  add_library(attsim_host_campaign_cli STATIC campaign_dir.cpp engine.cpp mpi_world.cpp stop_signal.cpp
+  add_library(attsim_host_campaign_cli STATIC campaign_dir.cpp engine.cpp mpi_world.cpp
               cli/campaign_command.cpp)
   target_link_libraries(attsim_host_campaign_cli PUBLIC attsim_host_campaign attsim_host_cli attsim_host_version
                         OpenSSL::Crypto Threads::Threads)

@@ -5,7 +5,7 @@
 // between the criterion's body axis and its target and |omega_BO_B| (host/analysis/settling.hpp), and
 // the Jacobi integral E is sampled where it is defined. With stop_when_settled the run ends at the
 // first report that completes a settle window (its final values are then those of that report).
-// A stop request (SIGINT/SIGTERM) is polled between reports: the run then ends as interrupted.
+// A stop request (SIGINT/SIGTERM, cli/interrupt.hpp) is polled between reports: the run then ends as interrupted.
 #pragma once
 
 #include <atomic>

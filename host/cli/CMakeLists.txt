@@ -23,10 +23,10 @@ add_dependencies(attsim_host_version attsim_build_revision)
 target_include_directories(attsim_host_version PUBLIC ${PROJECT_SOURCE_DIR}/host/src PRIVATE ${attsim_revision_dir})
 target_compile_options(attsim_host_version PRIVATE ${ATTSIM_WARNINGS})
 
-add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp progress_bar.cpp output_files.cpp json_writer.cpp
-            plots.cpp comparison.cpp convergence.cpp)
+add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp interrupt.cpp progress_bar.cpp output_files.cpp
+            json_writer.cpp plots.cpp comparison.cpp convergence.cpp)
 target_include_directories(attsim_host_cli PUBLIC ${PROJECT_SOURCE_DIR}/host ${ATTSIM_CLI11_INCLUDE_DIR})
-target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim_host_reference attsim::firmware)
+target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim_host_reference attsim_host_version attsim::firmware)
 target_compile_definitions(attsim_host_cli PRIVATE ATTSIM_PLOTS_DIR="${PROJECT_SOURCE_DIR}/host/plots")
 target_compile_options(attsim_host_cli PRIVATE ${ATTSIM_WARNINGS})
 

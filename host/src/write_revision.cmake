@@ -14,7 +14,7 @@ if(GIT)
   endif()
 endif()
 
-set(text "// Written by host/src/write_revision.cmake at build time; not a source file.\n"
+set(text "// Written by host/src/write_revision.cmake at build time, not a source file.\n"
          "#define ATTSIM_VERSION \"${VERSION}\"\n"
          "#define ATTSIM_GIT_REVISION \"${revision}\"\n")
 string(CONCAT text ${text})

@@ -21,9 +21,9 @@
 #include "campaign/dispersion.hpp"
 #include "campaign/engine.hpp"
 #include "campaign/mpi_world.hpp"
-#include "campaign/stop_signal.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/cli_support.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/plots.hpp"
 #include "cli/progress_bar.hpp"
 #include "cli/trajectory_csv.hpp"
@@ -226,12 +226,15 @@ void campaign(const CampaignOptions& o) {
 
   EngineResult r;
   {
-    StopOnSignal stop;
+    // SIGINT/SIGTERM (cli/interrupt.hpp) reach the workers through `stop`, polled between reports; the
+    // progress callback, on this thread about ten times a second, raises it.
+    std::atomic<bool> stop{interrupt_signal() != 0};
     ProgressBar bar("campaign", root && !o.quiet);
     const CampaignWork work{spec, *plan, table};
     const std::uint64_t total = mine.size();
-    r = run_campaign_runs(work, mine, threads, Schedule::dynamic, dir, stem, StopOnSignal::flag(),
+    r = run_campaign_runs(work, mine, threads, Schedule::dynamic, dir, stem, stop,
                           [&](std::uint64_t done, std::uint64_t failed) {
+                            if (interrupt_signal() != 0) stop = true;
                             bar.update(done, total,
                                        std::to_string(done) + "/" + std::to_string(total) + " runs" +
                                            (world.active() ? " on rank 0" : "") + ", " + std::to_string(failed) +
@@ -258,9 +261,8 @@ void campaign(const CampaignOptions& o) {
                              std::to_string(c.failed) + " not ok) in " + dir;
   if (errors > 0) fail(kVerb, "a worker could not write its shard; " + counts);
   if (interrupted > 0) {
-    const int sig = StopOnSignal::signal_number();
-    fail(kVerb, std::string("interrupted by ") + (sig == 15 ? "SIGTERM" : "SIGINT") + "; " + counts +
-                    "; --resume runs the rest", kExitInterrupted);
+    fail_if_interrupted(kVerb, counts + "; --resume runs the rest");
+    fail(kVerb, "interrupted on another rank; " + counts + "; --resume runs the rest", kExitInterrupted);
   }
   if (!o.no_plot && !c.rows.empty()) {
     std::string note;
