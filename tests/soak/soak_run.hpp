@@ -5,6 +5,7 @@
 //   q_norm_error_max   max over all steps of | |q_OB| − 1 |, |q| evaluated in long double   [-]
 //   energy_drift_max   max over the samples of |E − E0| / |E0|                              [-]
 //   energy_drift_end   (E_end − E0) / |E0| at the last step                                  [-]
+//   energy_envelope_max  max over the samples of |E_k − E0| / |E0| / energy_envelope<T>(k)   [-]
 // Bound on | |q| − 1 | after the firmware's q / sqrt(q·q) in precision T (unit round-off u = ε/2):
 // the computed q·q is within 4u of the exact one (four products, three additions), so its rounded
 // square root is within 2u + u = 3u of |q|, and each quotient adds u. Hence | |q| − 1 | ≤ 4u = 2ε to
@@ -26,6 +27,13 @@ template <typename T> constexpr long double q_norm_bound() {
   return 2.0L * eps * (1.0L + eps);
 }
 
+/// Envelope of |E_k − E0| / |E0| after k steps of the default satellite at dt = 0.1 s: ε (10^4 + k/4).
+/// From measurement, not a proof (tests/soak/soak_test.cpp gives the figures and the margins).
+template <typename T> constexpr long double energy_envelope(std::uint64_t k) {
+  const long double eps = static_cast<long double>(std::numeric_limits<T>::epsilon());
+  return eps * (1.0e4L + 0.25L * static_cast<long double>(k));
+}
+
 struct SoakResult {
   Status status = Status::ok;       //!< first error (ok when every step succeeded)
   std::uint64_t steps = 0;          //!< steps completed
@@ -33,6 +41,7 @@ struct SoakResult {
   long double energy0 = 0;          //!< [J] E at the start
   long double energy_drift_max = 0;  //!< [-] max |E − E0| / |E0| over the samples
   long double energy_drift_end = 0;  //!< [-] (E_end − E0) / |E0|
+  long double energy_envelope_max = 0;  //!< [-] max over the samples of the drift over its envelope
   bool finite = true;               //!< every state and energy sample finite
   long double t_end = 0;            //!< [s] the simulator's time after the last step
   double seconds = 0;               //!< [s] wall time of the stepping (reported, never asserted)
@@ -67,6 +76,8 @@ SoakResult run_soak(const SimulatorParams<T>& p, std::uint64_t steps, std::uint6
       const long double drift = (static_cast<long double>(e) - r.energy0) / scale;
       if (!std::isfinite(drift) || !all_finite(sim.state())) r.finite = false;
       if (!(std::fabs(drift) <= r.energy_drift_max)) r.energy_drift_max = std::fabs(drift);
+      const long double ratio = std::fabs(drift) / energy_envelope<T>(k);
+      if (!(ratio <= r.energy_envelope_max)) r.energy_envelope_max = ratio;  // NaN sticks
       r.energy_drift_end = drift;
     }
   }

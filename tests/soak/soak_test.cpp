@@ -3,15 +3,21 @@
 // Every step must succeed with a finite state and | |q| − 1 | within the bound of soak_run.hpp, and the
 // clock must read t0 + N dt exactly (ticks × dt, never an accumulated sum). The Jacobi integral E is
 // conserved by the equations (equatorial orbit, field constant in O); the discrete run lets it drift by
-// rounding and by RK4's own error. Bound used: N ε, i.e. at most one unit ε of relative error in E
-// per step, accumulated linearly. Measured (soak_test's output, and docs/reliability.md) it is about
-// 0.1 ε per step in both precisions; RK4's part at dt = 0.1 s is below 1e-11 in double (it grows as
-// dt^5: 1.5e-10 at dt = 0.2 s, 4.5e-9 at 0.4 s over the same 10^5 s). Tried: flipping the sign of any
-// one torque (gravity gradient, magnet, shell, drag) gives a double drift of 4e-2 to 40, far beyond
-// the bound; in float the drag flip (5e-2) stays under float's loose N ε = 0.12, the others do not.
+// rounding and by RK4's own error. Every sample k must stay within the envelope of soak_run.hpp,
+//   |E_k − E0| / |E0| ≤ ε (10^4 + k/4),
+// a bound taken from measurement (this test's output and a per-sample print, RelWithDebInfo, x86-64),
+// not a proof. Its parts:
+// - a floor: over the first 3·10^4 steps (3000 s) the drift reaches at most 1.2e-4 in float (980 ε)
+//   and 9.0e-13 in double (4050 ε). The floor 10^4 ε leaves a factor 2.5 over the larger;
+// - a secular part: after that the drift grows linearly, 0.04 ε per step in both precisions (10^6 steps:
+//   4.9e-3 float, 9.1e-12 double). The slope ε/4 per step leaves a factor 6.
+// Over all samples the largest drift / envelope is 0.22 (float) and 0.31 (double).
+// A sign-flipped torque moves E by an amount that does not shrink with ε. Tried: with the drag torque's
+// sign flipped, the float drift leaves the envelope after 6·10^3 steps and reaches 13 times it (4.2e-2),
+// the double one 7·10^9 times. The former bound, N ε at the end only (0.12 in float), let the flipped
+// drag pass in float.
 #include <cstdint>
 #include <cstdio>
-#include <limits>
 
 #include "default_satellite.hpp"
 #include "soak/soak_run.hpp"
@@ -26,17 +32,16 @@ constexpr std::uint64_t kEnergyEvery = 1000;   //!< steps between samples of E
 template <typename T> void soak_million(const char* name) {
   const attsim::SimulatorParams<T> p = attsim::host::default_satellite<T>();
   const attsim::soak::SoakResult r = attsim::soak::run_soak<T>(p, kSteps, kEnergyEvery);
-  std::printf("\n%s: %llu steps, max ||q|-1| = %.3Le (bound %.3Le), E drift end %.3Le, max %.3Le\n", name,
-              static_cast<unsigned long long>(r.steps), r.q_norm_error_max, attsim::soak::q_norm_bound<T>(),
-              r.energy_drift_end, r.energy_drift_max);
+  std::printf("\n%s: %llu steps, max ||q|-1| = %.3Le (bound %.3Le), E drift end %.3Le, max %.3Le, "
+              "max drift / envelope %.3Le\n", name, static_cast<unsigned long long>(r.steps), r.q_norm_error_max,
+              attsim::soak::q_norm_bound<T>(), r.energy_drift_end, r.energy_drift_max, r.energy_envelope_max);
   CHECK_TEXT(r.status == attsim::Status::ok, attsim::status_name(r.status));
   CHECK(r.steps == kSteps);
   CHECK(r.finite);
   CHECK(r.q_norm_error_max <= attsim::soak::q_norm_bound<T>());
   const T t_expected = p.t0 + static_cast<T>(kSteps) * p.dt;
   CHECK(r.t_end == static_cast<long double>(t_expected));
-  const long double bound = static_cast<long double>(kSteps) * static_cast<long double>(std::numeric_limits<T>::epsilon());
-  CHECK(r.energy_drift_max <= bound);
+  CHECK(r.energy_envelope_max <= 1.0L);
 }
 
 }  // namespace
