@@ -1,7 +1,8 @@
 // torque_fixture.hpp — random evaluation contexts for the torque suites, in double and float.
 //
 // A torque test draws an attitude, builds the firmware's TorqueContext from it, and compares the
-// model's torque with the papers' a_ij component formula evaluated in the test itself.
+// model's torque with a value the test constructs in its own way (a paper's component formula, a sum
+// over point masses, forces on a current loop, the work of an energy under small rotations).
 #pragma once
 
 #include "attsim/dynamics/torque_context.hpp"
