@@ -1,5 +1,5 @@
-// rk4_order_test.cpp — fourth order: on the torque-free axisymmetric body (closed form) the error falls
-// 16× per halving of dt.
+// rk4_order_test.cpp — fourth order: on the torque-free axisymmetric body (closed form) the error after a
+// fixed time falls 16× per halving of dt, and the error of a single step 32× (local error of order dt^5).
 #include <cmath>
 #include <string>
 
@@ -60,4 +60,19 @@ TEST(Rk4Order, ErrorFallsSixteenfoldPerHalvingOfTheStep) {
   }
 }
 
-TEST(Rk4Order, StepperReportsOrderFour) { LONGS_EQUAL(4, attsim::Rk4<attsim::StateVector<double>>::order); }
+TEST(Rk4Order, OneStepErrorFallsAsTheStepToThePowerOrderPlusOne) {
+  // A single step's error is of order dt^(p+1) with p = Rk4::order: the declared order is the one
+  // delivered. Measured ratios 31.87, 31.97, 31.99 for dt = 0.5 → 0.0625 s (|ω| dt from 0.27 to 0.034).
+  const SymmetricTop top{0.03, 0.006, Vec3<double>(0.2, -0.1, 0.5)};
+  const double expected = std::pow(2.0, attsim::Rk4<attsim::StateVector<double>>::order + 1);
+  double dt = 0.5, previous = 0.0;
+  for (int k = 0; k <= 3; ++k, dt /= 2) {
+    const double e = error_after(top, dt, 1);
+    CHECK(e > 1e-12);  // still far above round-off
+    if (k > 0) {
+      const double ratio = previous / e;
+      if (ratio < expected * 0.9 || ratio > expected * 1.1) FAIL(("ratio " + std::to_string(ratio)).c_str());
+    }
+    previous = e;
+  }
+}
