@@ -164,10 +164,23 @@ TEST(Finder, SphericalBodyWithoutOtherTorquesIsOneThreeDimensionalFamily) {
 }
 
 TEST(Finder, StartCountAndToleranceAreHonoured) {
+  attsim::SimulatorParams<double> p = attsim::test::gravity_gradient_body(0.03, 0.025, 0.006);
+  p.aero.enabled = true;
+  p.aero.force = 1e-6;
+  p.aero.r_cp_B = attsim::Vec3<double>(0.01, -0.02, 0.015);
   FinderOptions o;
   o.starts = 64;
-  o.max_starts = 64;
-  const EquilibriumSet s = find_equilibria(attsim::test::gravity_gradient_body(0.03, 0.025, 0.006), o);
+  o.max_starts = 64;  // no doubling
+  o.gradient_tolerance = 1e-10;
+  const EquilibriumSet s = find_equilibria(p, o);
   LONGS_EQUAL(64, s.starts);
-  CHECK(s.converged <= s.starts);
+  CHECK(s.converged > 0 && s.converged <= s.starts);
+  CHECK(!s.equilibria.empty());
+  for (const auto& e : s.equilibria) CHECK(e.residual_torque <= o.gradient_tolerance * s.potential.scale);
+  // A tolerance below the gradient's round-off (about 1e-16 of the scale) is never met: no start converges.
+  o.gradient_tolerance = 1e-30;
+  const EquilibriumSet t = find_equilibria(p, o);
+  LONGS_EQUAL(64, t.starts);
+  LONGS_EQUAL(0, t.converged);
+  LONGS_EQUAL(0, t.equilibria.size());
 }
