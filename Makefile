@@ -55,17 +55,18 @@ cross: deps
 # the flop counter must run.
 .PHONY: bench bench-build bench-check
 bench: bench-build                # the campaign bench's programs build here only (not in make test)
-	cmake --build build/bench -j $(JOBS) --target attsim_bench_campaign attsim
+	cmake --build build/host -j $(JOBS) --target attsim_bench_campaign attsim
 	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
 
 bench-check: bench-build
-	./build/bench/host/bench/attsim_bench_step --benchmark_filter='^$$'
-	./build/bench/host/bench/attsim_bench_flops > /dev/null
+	./build/host/host/bench/attsim_bench_step --benchmark_filter='^$$'
+	./build/host/host/bench/attsim_bench_flops > /dev/null
 
+# The host programs of the bench build in the host tree (same flags), so make test compiles them once.
 bench-build: deps
 	./.ci/install-deps bench
-	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
-	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
+	cmake --preset host -DATTSIM_BUILD_BENCH=ON
+	cmake --build build/host -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
 	  attsim_bench_work_precision attsim_insn_count
 	cmake -S host/bench/target -B build/bench-m4f --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
 	  -DATTSIM_BENCH_SCALAR=float
