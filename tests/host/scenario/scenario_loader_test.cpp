@@ -242,3 +242,60 @@ TEST(ScenarioLoader, ArbitraryBytesGiveAnErrorNotACrash) {
   }
   CHECK(rejected > 1000);
 }
+
+TEST_GROUP(ScenarioLoaderPassive){};
+
+TEST(ScenarioLoaderPassive, RodsEddyCurrentsAndSettleAreReadAsWrittenAndPrintBackTheSame) {
+  const std::string text = default_text() +
+                           "\n[settle]\nbody_axis = [1.0, 0.0, 0.0]\ntarget = [0.0, 1.0, 0.0]\nwindow = 600.0\n";
+  std::string with_rods = text;
+  const std::string rods =
+      "[[torques.hysteresis_rod]]\naxis = [0.0, 2.0, 0.0]\nvolume = 3e-7\ncoercivity = 12.0\nremanence = 0.004\n"
+      "saturation = 0.025\ninitial_flux_density = -0.001\n"
+      "[[torques.hysteresis_rod]]\naxis = [0.0, 0.0, 1.0]\nvolume = 3e-7\ncoercivity = 1.59\nremanence = 0.35\n"
+      "saturation = 0.73\n"
+      "[torques.eddy_current]\ntensor = [[2.0, 0.5, 0.0], [0.5, 1.0, 0.0], [0.0, 0.0, 0.0]]\n";
+  with_rods.insert(with_rods.find("\n[initial]"), "\n" + rods);
+  const LoadResult r = load(with_rods);
+  CHECK_TEXT(r.ok(), r.error.c_str());
+  const auto& p = r.scenario->passive;
+  LONGS_EQUAL(2, p.rods.count);
+  CHECK(p.rods.enabled);
+  DOUBLES_EQUAL(2.0, p.rods.rods[0].axis_B(1), 0);
+  CHECK(p.rods.rods[0].has_initial_flux_density);
+  DOUBLES_EQUAL(-0.001, p.rods.rods[0].initial_flux_density, 0);
+  CHECK(!p.rods.rods[1].has_initial_flux_density);
+  DOUBLES_EQUAL(0.73, p.rods.rods[1].saturation, 0);
+  CHECK(p.eddy.enabled);
+  DOUBLES_EQUAL(0.5, p.eddy.M(1, 0), 0);
+  CHECK(!r.scenario->settle.target_is_field);
+  DOUBLES_EQUAL(600.0, r.scenario->settle.window_s, 0);
+  const std::string printed = scenario_to_toml(*r.scenario);
+  const LoadResult again = load(printed);
+  CHECK_TEXT(again.ok(), again.error.c_str());
+  STRCMP_EQUAL(printed.c_str(), scenario_to_toml(*again.scenario).c_str());
+}
+
+TEST(ScenarioLoaderPassive, ATooCoarseStepForTheRodsNamesRunStepAndTheStepItSuggestsLoads) {
+  const std::string text = read_file(std::filesystem::path(ATTSIM_BAD_SCENARIOS_DIR) / "rod_step_too_coarse.toml");
+  const LoadResult r = load(text);
+  CHECK(!r.ok());
+  STRCMP_EQUAL("run.step", r.key.c_str());
+  const std::size_t at = r.error.find("use a step of at most ");
+  CHECK_TEXT(at != std::string::npos, r.error.c_str());
+  const double suggested = std::stod(r.error.substr(at + 22));
+  CHECK(suggested > 0 && suggested < 5.0);
+  // That step, rounded down to a divisor of output_every = 10 s, passes the check.
+  const char* steps[] = {"2.0", "1.0", "0.5", "0.25", "0.2", "0.1", "0.05"};
+  const char* step = "0.01";
+  for (const char* c : steps) {
+    if (std::stod(c) <= suggested) {
+      step = c;
+      break;
+    }
+  }
+  std::string fixed = text;
+  fixed.replace(fixed.find("step = 5.0"), 10, std::string("step = ") + step);
+  const LoadResult ok = load(fixed);
+  CHECK_TEXT(ok.ok(), ok.error.c_str());
+}
