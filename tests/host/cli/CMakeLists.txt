@@ -152,9 +152,10 @@ set_tests_properties(host_cli_print_rods_loads_back PROPERTIES DEPENDS host_cli_
 add_test(NAME host_cli_print_rods_identical
          COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/csswe.toml ${work}/csswe_again.toml)
 set_tests_properties(host_cli_print_rods_identical PROPERTIES DEPENDS host_cli_print_rods_loads_back)
-# compare: the firmware's rods against the reference's within the default tolerance.
+# compare: the firmware's rods against the reference's. The rods' torque turns this body by about 1e-3 rad
+# in 600 s, so 1e-5 rad catches a wrong sign or factor; the double run measures 1.2e-6 rad at dt = 0.1 s.
 attsim_cli_case(compare_rods ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot
-  --out-dir ${work}/compare_rods
+  --tolerance 1e-5 --out-dir ${work}/compare_rods
   OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;reference.self_check_angle_rad\\;pass" "-DSTDOUT_MATCH=\"pass\": true")
 # settle: a slow release settles (and the run stops there); a 600 s tumble does not, with null times.
 attsim_cli_case(settle_json ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --json --no-plot -q
