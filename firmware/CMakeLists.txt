@@ -23,7 +23,7 @@ set(ATTSIM_EMBEDDED_FLAGS "${ATTSIM_EMBEDDED_FLAGS}" PARENT_SCOPE)
 set(ATTSIM_FIRMWARE_DEFINITIONS EIGEN_NO_MALLOC EIGEN_NO_IO EIGEN_MPL2_ONLY)
 set(ATTSIM_FIRMWARE_DEFINITIONS "${ATTSIM_FIRMWARE_DEFINITIONS}" PARENT_SCOPE)
 
-add_library(attsim_firmware STATIC src/c_api.cpp src/status.cpp)
+add_library(attsim_firmware STATIC src/c_api.cpp src/c_api_passive.cpp src/status.cpp src/status_passive.cpp)
 add_library(attsim::firmware ALIAS attsim_firmware)
 set_target_properties(attsim_firmware PROPERTIES EXPORT_NAME firmware OUTPUT_NAME attsim)
 target_compile_features(attsim_firmware PUBLIC cxx_std_17)

@@ -1,4 +1,7 @@
 // status.cpp — names of attsim::Status (the English sentences are the host's: host/src/status_message.hpp).
+// The names of the passive-magnetic models' statuses live in status_passive.cpp, which only a program
+// using those models links (their validate() refers to it): status_name finds them through a weak
+// reference, and a program with the standard models alone carries none of their text.
 #include "attsim/core/status.hpp"
 
 namespace attsim {
@@ -24,18 +27,9 @@ constexpr const char* kStatusName[] = {
     "simulator_faulted",
     "step_count_too_large",
     "energy_undefined",
-    "zero_rod_axis",
-    "non_positive_rod_volume",
-    "non_positive_rod_coercivity",
-    "non_positive_rod_saturation",
-    "invalid_rod_remanence",
-    "rod_flux_density_out_of_range",
-    "too_many_rods",
-    "asymmetric_eddy_tensor",
-    "indefinite_eddy_tensor",
 };
-static_assert(sizeof(kStatusName) / sizeof(kStatusName[0]) == static_cast<unsigned>(status_count),
-              "every Status needs a name");
+static_assert(sizeof(kStatusName) / sizeof(kStatusName[0]) == static_cast<unsigned>(detail::first_passive_status),
+              "every Status before the passive-magnetic ones needs a name here");
 
 bool in_range(Status s) noexcept {
   const int i = static_cast<int>(s);
@@ -44,7 +38,10 @@ bool in_range(Status s) noexcept {
 }  // namespace
 
 const char* status_name(Status s) noexcept {
-  return in_range(s) ? kStatusName[static_cast<int>(s)] : "unknown";
+  if (!in_range(s)) return "unknown";
+  const int i = static_cast<int>(s);
+  if (i < detail::first_passive_status) return kStatusName[i];
+  return &detail::passive_status_name != nullptr ? detail::passive_status_name(s) : "unknown";
 }
 
 }  // namespace attsim

@@ -68,6 +68,9 @@ add_custom_command(
   COMMENT "Golden vectors from the host build (${host_tools_dir})")
 add_custom_target(attsim_golden_vectors DEPENDS ${golden_dir}/golden_vectors_f.h ${golden_dir}/golden_vectors_d.h)
 
+if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
+  find_program(ATTSIM_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+endif()
 if(ATTSIM_CROSS_BAREMETAL)
   set(console console_semihosting.c)
   set(console_libs attsim::baremetal)
@@ -135,6 +138,58 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
     COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar}"
     VERBATIM)
   add_custom_target(attsim_image_check_${scalar} ALL DEPENDS ${figures})
+
+  # The passive-magnetic C API (hysteresis rods, eddy currents): a program of its own with its own budget
+  # row (config "rods": text, state, the call-graph stack of attsim_passive_step_<s>), run once where the
+  # target can run.
+  set(passive attsim_passive_${scalar})
+  add_executable(${passive} passive_check.c ${console})
+  set_target_properties(${passive} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
+  target_include_directories(${passive} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${passive} PRIVATE GOLDEN_SCALAR_${SCALAR})
+  target_compile_options(${passive} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
+  target_link_libraries(${passive} PRIVATE attsim::firmware ${console_libs})
+  target_link_options(${passive} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${passive}>.map)
+  add_library(attsim_passive_size_probe_${scalar} OBJECT passive_size_probe.cpp)
+  target_link_libraries(attsim_passive_size_probe_${scalar} PRIVATE attsim::firmware)
+  target_compile_definitions(attsim_passive_size_probe_${scalar} PRIVATE ATTSIM_PROBE_SCALAR=${scalar}
+                             ${ATTSIM_FIRMWARE_DEFINITIONS})
+  target_compile_options(attsim_passive_size_probe_${scalar} PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
+  set(passive_args "")
+  foreach(item IN LISTS ATTSIM_CROSS_PASSIVE_BUDGET_${scalar})
+    list(APPEND passive_args --budget ${item})
+  endforeach()
+  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
+    list(APPEND passive_args --forbid-double)
+  endif()
+  if(ATTSIM_CROSS_BAREMETAL)
+    list(APPEND passive_args --whole-image)
+  else()
+    list(APPEND passive_args --archive $<TARGET_FILE:attsim_firmware>)
+  endif()
+  string(SUBSTRING ${scalar} 0 1 s1)
+  set(passive_figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_passive_${scalar}.json)
+  add_custom_command(
+    OUTPUT ${passive_figures}
+    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
+            --scalar ${scalar} --config rods --root attsim_passive_step_${s1} --elf $<TARGET_FILE:${passive}>
+            --map $<TARGET_FILE:${passive}>.map --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir}
+            --probe $<TARGET_OBJECTS:attsim_passive_size_probe_${scalar}> ${passive_args} --json ${passive_figures}
+    DEPENDS ${passive} attsim_passive_size_probe_${scalar} $<TARGET_OBJECTS:attsim_passive_size_probe_${scalar}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
+    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar}, passive-magnetic set"
+    VERBATIM)
+  add_custom_target(attsim_passive_image_check_${scalar} ALL DEPENDS ${passive_figures})
+  if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
+    add_test(NAME cross_passive_${scalar}
+             COMMAND ${ATTSIM_QEMU_SYSTEM_ARM} -M ${ATTSIM_CROSS_QEMU_MACHINE} -nographic -monitor none
+                     -serial none -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:${passive}>)
+  elseif(NOT ATTSIM_CROSS_BAREMETAL)
+    add_test(NAME cross_passive_${scalar} COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:${passive}>)
+  endif()
+  if(TEST cross_passive_${scalar})
+    set_tests_properties(cross_passive_${scalar} PROPERTIES PASS_REGULAR_EXPRESSION "passive check: ok" TIMEOUT 300)
+  endif()
 
   # The golden check, run twice (bit-identical output), where the target can run.
   set(output ${CMAKE_CURRENT_BINARY_DIR}/golden_${scalar}.out)

@@ -4,7 +4,7 @@
 Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
   check_image.py --target T --scalar S --elf PROG --map PROG.map --nm NM --ci-dir DIR --probe OBJ
                  (--whole-image | --archive libattsim.a) [--budget key=value ...] [--goal key=value ...]
-                 [--forbid-double] --json OUT
+                 [--forbid-double] [--config NAME --root FUNCTION] --json OUT
   * forbidden symbols: the program (--whole-image: a static image, every symbol it holds; otherwise the
     firmware archive's own references) must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
     unwinding, abort; with --forbid-double not a single double-precision helper (__aeabi_d*, *df*).
@@ -12,7 +12,9 @@ Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
     sections that came from libattsim.a, summed from the linker map (only what the linker kept, after
     --gc-sections).
   * state: sizeof(attsim::Simulator<S>) and its parts, from the symbol sizes of the size probe object.
-  * stack: worst-case stack of attsim_step_<s> from GCC's -fcallgraph-info=su call graph (.ci files):
+  * config: the model set the program runs ("standard", or e.g. "rods" for the passive-magnetic C API,
+    whose row is printed apart); --root names its step function (default attsim_step_<s>).
+  * stack: worst-case stack of the step (--root) from GCC's -fcallgraph-info=su call graph (.ci files):
     own frame + deepest callee, recursively; library functions outside the firmware (sqrtf, sinf, ...)
     have no frame information and are listed.
   * budgets: every --budget key=value ([bytes]; keys text, data, bss, state, stack) is enforced; a
@@ -223,7 +225,7 @@ def check(args):
     sizes = map_sizes(args.map)
     probe = probe_sizes(args.nm, args.probe)
     nodes, edges = read_call_graph(args.ci_dir)
-    root = f"attsim_step_{args.scalar[0]}"
+    root = args.root or f"attsim_step_{args.scalar[0]}"
     if root not in nodes:
         problems.append(f"{root} not found in the call graph under {args.ci_dir} (was -fcallgraph-info=su used?)")
         stack, path, externals = None, [], []
@@ -233,7 +235,7 @@ def check(args):
         problems.append("the stack of a step is unbounded: " + " -> ".join(path))
 
     figures = {
-        "target": args.target, "scalar": args.scalar,
+        "target": args.target, "scalar": args.scalar, "config": args.config,
         "text": sizes["firmware"]["text"], "data": sizes["firmware"]["data"], "bss": sizes["firmware"]["bss"],
         "runtime_text": sizes["runtime"]["text"], "runtime_data": sizes["runtime"]["data"],
         "runtime_bss": sizes["runtime"]["bss"],
@@ -298,7 +300,9 @@ def print_check(f):
               + " ".join(f["stack_externals"]))
 
 
-def painted_stack(json_path, scalar):
+def painted_stack(json_path, scalar, config="standard"):
+    if config != "standard":
+        return None  # only the golden images paint their stack
     out = os.path.join(os.path.dirname(json_path), f"golden_{scalar}.out")
     if not os.path.exists(out):
         return None
@@ -320,8 +324,10 @@ def table(paths, markdown):
     for p in paths:
         with open(p, encoding="utf-8") as f:
             fig = json.load(f)
-        painted = painted_stack(p, fig["scalar"])
-        rows.append([fig["target"], fig["scalar"], fmt_budget(fig, "text"), fmt_budget(fig, "data"),
+        config = fig.get("config", "standard")
+        painted = painted_stack(p, fig["scalar"], config)
+        target = fig["target"] + ("" if config == "standard" else f" ({config})")
+        rows.append([target, fig["scalar"], fmt_budget(fig, "text"), fmt_budget(fig, "data"),
                      fmt_budget(fig, "bss"), fmt_budget(fig, "state"), fmt_budget(fig, "stack"),
                      fmt_painted(fig, painted), str(fig["runtime_text"])])
     head = ["target", "scalar", "text", "data", "bss", "state", "stack (graph)", "stack (painted)",
@@ -350,6 +356,8 @@ def main():
     ap.add_argument("--nm")
     ap.add_argument("--ci-dir")
     ap.add_argument("--probe")
+    ap.add_argument("--config", default="standard", help="model set the program runs (a row of the table)")
+    ap.add_argument("--root", help="function whose stack is measured (default attsim_step_<s>)")
     ap.add_argument("--budget", action="append", help="key=bytes, enforced")
     ap.add_argument("--goal", action="append", help="key=bytes, reported when missed")
     ap.add_argument("--forbid-double", action="store_true")

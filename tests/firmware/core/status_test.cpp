@@ -1,12 +1,16 @@
-// status_test.cpp — every status has a distinct name.
+// status_test.cpp — every status has a distinct name. This program uses the passive-magnetic models
+// (HysteresisRods::validate below), so it links their statuses' names too (core/status.hpp).
 #include <cstring>
 
 #include "attsim/core/status.hpp"
 #include "attsim/attsim.h"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 #include "CppUTest/TestHarness.h"
 
-TEST_GROUP(Status){};
+TEST_GROUP(Status) {
+  void setup() override { CHECK(attsim::HysteresisRods<double>{}.validate() == attsim::Status::ok); }
+};
 
 TEST(Status, EveryCodeHasADistinctNonEmptyName) {
   for (int i = 0; i < attsim::status_count; ++i) {

@@ -32,11 +32,11 @@ struct LaggedDamper {
   static constexpr bool magnetic = false;
   static constexpr bool conservative = false;
   static constexpr bool needs_rates = true;
-  Vec3<double> torque(const attsim::TorqueContext<double>& c, const double* s, double* ds) const noexcept {
+  Vec3<double> torque(const attsim::RateContext<double>& c, const double* s, double* ds) const noexcept {
     ds[0] = (-gain * c.omega_BN_B(2) - s[0]) / lag;
     return Vec3<double>(0.0, 0.0, s[0]);
   }
-  void initial_state(const attsim::TorqueContext<double>&, double* s) const noexcept { s[0] = 0.0; }
+  void initial_state(const attsim::RateContext<double>&, double* s) const noexcept { s[0] = 0.0; }
   std::uint32_t constrain(double*) const noexcept { return 0u; }
   Status validate() const noexcept { return lag > 0.0 ? Status::ok : Status::invalid_time_step; }
 };

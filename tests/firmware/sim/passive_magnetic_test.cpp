@@ -25,10 +25,10 @@ constexpr double kMu0 = attsim::Constants<double>::vacuum_permeability;
 
 // A model with its torque negated (its state equation kept): a plausible coding slip.
 template <typename Model> struct Flipped : Model {
-  Vec3<double> torque(const attsim::TorqueContext<double>& c, const double* s, double* ds) const noexcept {
+  Vec3<double> torque(const attsim::RateContext<double>& c, const double* s, double* ds) const noexcept {
     return -Model::torque(c, s, ds);
   }
-  Vec3<double> torque(const attsim::TorqueContext<double>& c) const noexcept { return -Model::torque(c); }
+  Vec3<double> torque(const attsim::RateContext<double>& c) const noexcept { return -Model::torque(c); }
 };
 
 // Held field: ω0 ≈ 1e-20 rad/s, equatorial, q_OB = 1, so B_B = (0, b0, 0) until the body turns.
@@ -93,7 +93,7 @@ TEST(PassiveMagnetic, KineticEnergyChangesByTheRodsWorkSumOfVTimesTheIntegralOfB
   attsim::Simulator<double, Passive> sim;
   CHECK(sim.init(p, rods) == Status::ok);
   const auto field_H = [&](int i) {
-    const attsim::TorqueContext<double> c = sim.dynamics().context(sim.state(), sim.time());
+    const auto c = sim.dynamics().context(sim.state(), sim.time());
     return rods.rods[i].axis_B.normalized().dot(c.B_B) / kMu0;
   };
   double H_prev[3], B_prev[3], work = 0.0;

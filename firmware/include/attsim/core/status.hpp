@@ -39,7 +39,17 @@ enum class Status : int {
 /// Number of distinct Status values (for tables and tests).
 inline constexpr int status_count = static_cast<int>(Status::indefinite_eddy_tensor) + 1;
 
-/// A stable, lower-case identifier for each status, e.g. "non_positive_inertia"; "unknown" otherwise.
+/// A stable, lower-case identifier for each status, e.g. "non_positive_inertia"; "unknown" otherwise
+/// (also for the passive-magnetic models' statuses in a program that does not use those models).
 const char* status_name(Status s) noexcept;
+
+namespace detail {
+/// The first of the passive-magnetic models' statuses (their names are in status_passive.cpp).
+inline constexpr int first_passive_status = static_cast<int>(Status::zero_rod_axis);
+/// Name of a passive-magnetic status (status_passive.cpp; weak here, so only programs that link it pay).
+__attribute__((weak)) const char* passive_status_name(Status s) noexcept;
+/// Called by the passive-magnetic models' validate(): links status_passive.cpp into their programs.
+void link_passive_status_names() noexcept;
+}  // namespace detail
 
 }  // namespace attsim

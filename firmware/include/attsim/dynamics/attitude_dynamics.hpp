@@ -12,6 +12,8 @@
 // Euler's equations multiply by the reciprocal moments, rounded once at set-up (see the note there).
 #pragma once
 
+#include <type_traits>
+
 #include "attsim/core/inline.hpp"
 #include "attsim/core/types.hpp"
 #include "attsim/dynamics/model.hpp"
@@ -25,6 +27,8 @@ namespace attsim {
 template <typename T, typename ModelSetT> struct AttitudeDynamics {
   static constexpr int state_size = 7 + ModelSetT::state_size;  //!< attitude, rate and models' variables
   using State = ExtendedState<T, ModelSetT::state_size>;          //!< the integrated state
+  /// What the models read: RateContext where a model of the set may need the rates, else TorqueContext.
+  using Context = std::conditional_t<ModelSetT::may_need_rates, RateContext<T>, TorqueContext<T>>;
 
   Vec3<T> inertia = Vec3<T>::Ones();      //!< [kg m^2] principal moments (A, B, C); set through set_orbit
   Vec3<T> inv_inertia = Vec3<T>::Ones();  //!< [1/(kg m^2)] (1/A, 1/B, 1/C), rounded once by set_orbit
@@ -43,13 +47,13 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
   }
 
   /// Attitude, orbital axes, field (and, when a model needs them, rates) for state x at time t [s].
-  TorqueContext<T> context(const State& x, T t) const noexcept { return stage_context(x, t); }
+  Context context(const State& x, T t) const noexcept { return stage_context(x, t); }
 
   /// context(x, t), always inlined: the right-hand side's own copy, whose context stays in registers
   /// (core/inline.hpp); telemetry and the Jacobi integral share the out-of-line context() (less flash).
-  ATTSIM_ALWAYS_INLINE TorqueContext<T> stage_context(const State& x, T t) const noexcept {
-    TorqueContext<T> c;
-    Vec3<T> dB_O_dt = Vec3<T>::Zero();  // [T/s] rate of the orbital components of the field
+  ATTSIM_ALWAYS_INLINE Context stage_context(const State& x, T t) const noexcept {
+    Context c;
+    [[maybe_unused]] Vec3<T> dB_O_dt;  // [T/s] rate of the orbital components of the field (rates formed)
     c.C_OB = dcm_from_quaternion<T>(x.template head<4>());
     c.X_B = c.C_OB.row(0).transpose();
     c.Y_B = c.C_OB.row(1).transpose();
@@ -59,10 +63,16 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
       // (then u(t) is not needed either).
       if (field.constant_in_orbit_frame()) {
         c.B_B = field.orbital(T(0))(1) * c.Y_B;
+        if constexpr (ModelSetT::may_need_rates) dB_O_dt.setZero();
       } else {
         Vec3<T> B_O;
-        if (rates_needed()) {
-          field.orbital_and_rate(arg_latitude0 + omega0 * t, omega0, B_O, dB_O_dt);
+        if constexpr (ModelSetT::may_need_rates) {
+          if (torques.any_rates_enabled()) {
+            field.orbital_and_rate(arg_latitude0 + omega0 * t, omega0, B_O, dB_O_dt);
+          } else {
+            B_O = field.orbital(arg_latitude0 + omega0 * t);
+            dB_O_dt.setZero();  // not read: no model on needs the rates
+          }
         } else {
           B_O = field.orbital(arg_latitude0 + omega0 * t);
         }
@@ -70,15 +80,22 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
       }
     } else {
       c.B_B.setZero();
+      if constexpr (ModelSetT::may_need_rates) dB_O_dt.setZero();
     }
     c.inertia = inertia;
     c.omega0 = omega0;
     c.t = t;
-    if (rates_needed()) {
-      // dB_B/dt = C_OBᵀ dB_O/dt − omega_BO_B × B_B (the body turns under the field).
-      c.omega_BN_B = x.template segment<3>(4);
-      c.omega_BO_B = c.omega_BN_B - omega0 * c.Y_B;
-      c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+    if constexpr (ModelSetT::may_need_rates) {
+      if (torques.any_rates_enabled()) {
+        // dB_B/dt = C_OBᵀ dB_O/dt − omega_BO_B × B_B (the body turns under the field).
+        c.omega_BN_B = x.template segment<3>(4);
+        c.omega_BO_B = c.omega_BN_B - omega0 * c.Y_B;
+        c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+      } else {
+        c.omega_BN_B.setZero();
+        c.omega_BO_B.setZero();
+        c.dB_B_dt.setZero();
+      }
     }
     return c;
   }
@@ -99,7 +116,7 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
 
   /// dxdt = f(x, t).
   void operator()(const State& x, State& dxdt, T t) const noexcept {
-    const TorqueContext<T> c = stage_context(x, t);
+    const Context c = stage_context(x, t);
     const T w0 = x(4), w1 = x(5), w2 = x(6);
     // q̇ = q ⊗ (0, ω_rel/2), written out: the zero scalar part costs nothing.
     const T h0 = T(0.5) * (w0 - omega0 * c.Y_B(0));

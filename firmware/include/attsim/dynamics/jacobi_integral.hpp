@@ -20,7 +20,7 @@ inline bool jacobi_integral_defined(const AttitudeDynamics<T, ModelSetT>& sys) n
 template <typename T, typename ModelSetT>
 inline T jacobi_integral(const AttitudeDynamics<T, ModelSetT>& sys,
                          const typename AttitudeDynamics<T, ModelSetT>::State& x, T t) noexcept {
-  const TorqueContext<T> c = sys.context(x, t);
+  const auto c = sys.context(x, t);
   const Vec3<T> w_rel = sys.relative_rate(x, c);
   const T kinetic = T(0.5) * w_rel.dot(sys.inertia.cwiseProduct(w_rel));
   const T centrifugal = T(-0.5) * sys.omega0 * sys.omega0 * c.Y_B.dot(sys.inertia.cwiseProduct(c.Y_B));

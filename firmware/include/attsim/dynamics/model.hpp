@@ -16,8 +16,9 @@
 //       its state at init, from the initial context (rates and field rate filled);
 //   std::uint32_t constrain(T* s) const noexcept;
 //       after each step: brings s back into its domain; bit i set when variable i was held (N <= 32).
-// Optional: `static constexpr bool needs_rates = true` when torque() reads c.omega_BN_B, c.omega_BO_B or
-// c.dB_B_dt (those are formed only when an enabled model needs them); `void prepare() noexcept`, called
+// Optional: `static constexpr bool needs_rates = true` when the model reads c.omega_BN_B, c.omega_BO_B or
+// c.dB_B_dt: its torque() and initial_state() then take a `const RateContext<T>&` (the rates are formed
+// only when such a model is on); `void prepare() noexcept`, called
 // once by Simulator::init after validate() succeeded (coefficients derived from the parameters). A
 // model's default-constructed value is its disabled, valid state.
 #pragma once

@@ -55,14 +55,14 @@ template <typename T, typename... Models> struct ModelSet {
   /// into ds (zero for a disabled model). s and ds hold state_size entries (unused when it is 0). Always
   /// inlined into the right-hand side (its one caller) and accumulated in three scalars: a Vec3
   /// accumulator was kept in memory and re-read with partial vector loads.
-  ATTSIM_ALWAYS_INLINE Vec3<T> total(const TorqueContext<T>& c, const T* s, T* ds) const noexcept {
+  template <typename C> ATTSIM_ALWAYS_INLINE Vec3<T> total(const C& c, const T* s, T* ds) const noexcept {
     T s0 = T(0), s1 = T(0), s2 = T(0);
     sum_each(c, s, ds, s0, s1, s2, std::index_sequence_for<Models...>{});
     return Vec3<T>(s0, s1, s2);
   }
 
   /// Each model's torque [N m] at the models' state s, in tuple order; zero for a disabled model.
-  void contributions(const TorqueContext<T>& c, const T* s, Vec3<T> (&out)[size]) const noexcept {
+  template <typename C> void contributions(const C& c, const T* s, Vec3<T> (&out)[size]) const noexcept {
     each_indexed(c, s, out, std::index_sequence_for<Models...>{});
   }
 
@@ -116,7 +116,7 @@ template <typename T, typename... Models> struct ModelSet {
 
   /// The models' initial state into s (state_size entries) from the initial context; zero for a
   /// disabled model.
-  void initial_state(const TorqueContext<T>& c, T* s) const noexcept {
+  template <typename C> void initial_state(const C& c, T* s) const noexcept {
     init_each(c, s, std::index_sequence_for<Models...>{});
   }
 
@@ -125,8 +125,8 @@ template <typename T, typename... Models> struct ModelSet {
   std::uint32_t constrain(T* s) const noexcept { return constrain_each(s, std::index_sequence_for<Models...>{}); }
 
  private:
-  template <std::size_t I>
-  ATTSIM_ALWAYS_INLINE void sum_one(const TorqueContext<T>& c, const T* s, T* ds, T& s0, T& s1, T& s2) const noexcept {
+  template <std::size_t I, typename C>
+  ATTSIM_ALWAYS_INLINE void sum_one(const C& c, const T* s, T* ds, T& s0, T& s1, T& s2) const noexcept {
     using M = std::tuple_element_t<I, Tuple>;
     const M& m = std::get<I>(models);
     constexpr int n = model_state_size<M>;
@@ -149,13 +149,13 @@ template <typename T, typename... Models> struct ModelSet {
       }
     }
   }
-  template <std::size_t... I>
-  ATTSIM_ALWAYS_INLINE void sum_each(const TorqueContext<T>& c, const T* s, T* ds, T& s0, T& s1, T& s2,
+  template <typename C, std::size_t... I>
+  ATTSIM_ALWAYS_INLINE void sum_each(const C& c, const T* s, T* ds, T& s0, T& s1, T& s2,
                                      std::index_sequence<I...>) const noexcept {
     (sum_one<I>(c, s, ds, s0, s1, s2), ...);
   }
 
-  template <std::size_t I> Vec3<T> one(const TorqueContext<T>& c, const T* s) const noexcept {
+  template <std::size_t I, typename C> Vec3<T> one(const C& c, const T* s) const noexcept {
     using M = std::tuple_element_t<I, Tuple>;
     const M& m = std::get<I>(models);
     if (!m.enabled) return Vec3<T>::Zero();
@@ -167,12 +167,12 @@ template <typename T, typename... Models> struct ModelSet {
       return m.torque(c, s + state_offset<I>(), unused);
     }
   }
-  template <std::size_t... I>
-  void each_indexed(const TorqueContext<T>& c, const T* s, Vec3<T> (&out)[size], std::index_sequence<I...>) const noexcept {
+  template <typename C, std::size_t... I>
+  void each_indexed(const C& c, const T* s, Vec3<T> (&out)[size], std::index_sequence<I...>) const noexcept {
     ((out[I] = one<I>(c, s)), ...);
   }
 
-  template <std::size_t I> void init_one(const TorqueContext<T>& c, T* s) const noexcept {
+  template <std::size_t I, typename C> void init_one(const C& c, T* s) const noexcept {
     using M = std::tuple_element_t<I, Tuple>;
     constexpr int n = model_state_size<M>;
     if constexpr (n > 0) {
@@ -182,7 +182,7 @@ template <typename T, typename... Models> struct ModelSet {
       if (m.enabled) m.initial_state(c, s + o);
     }
   }
-  template <std::size_t... I> void init_each(const TorqueContext<T>& c, T* s, std::index_sequence<I...>) const noexcept {
+  template <typename C, std::size_t... I> void init_each(const C& c, T* s, std::index_sequence<I...>) const noexcept {
     (init_one<I>(c, s), ...);
   }
 

@@ -2,8 +2,9 @@
 //
 // Built once per evaluation from the stage state and time, then shared by every model of the set, so the
 // DCM, the orbital unit vectors, the field and the rates are computed once however many models are on.
-// The rates (omega_BN_B, omega_BO_B) and the field's rate dB_B_dt are filled when an enabled model of the
-// set declares `needs_rates` (dynamics/model.hpp); otherwise they are zero.
+// A set with a model that declares `needs_rates` (dynamics/model.hpp) passes a RateContext instead, which
+// adds the stage's rates and the field's rate; they are formed when such a model is on and zero otherwise.
+// A set without one passes the plain TorqueContext (no fields, no cost).
 #pragma once
 
 #include "attsim/core/types.hpp"
@@ -19,10 +20,13 @@ template <typename T> struct TorqueContext {
   Vec3<T> inertia;    //!< [kg m^2] principal moments (A, B, C)
   T omega0;           //!< [rad/s] orbital rate
   T t;                //!< [s] time of this evaluation
-  Vec3<T> omega_BN_B = Vec3<T>::Zero();  //!< [rad/s] absolute rate of the stage, body axes
-  Vec3<T> omega_BO_B = Vec3<T>::Zero();  //!< [rad/s] rate relative to the orbital frame, body axes
-  Vec3<T> dB_B_dt = Vec3<T>::Zero();     //!< [T/s] rate of the body components of the field:
-                                         //!< C_OBᵀ (dB_O/dt) − omega_BO_B × B_B
+};
+
+/// The context with the rates, for models that declare needs_rates (it converts to TorqueContext).
+template <typename T> struct RateContext : TorqueContext<T> {
+  Vec3<T> omega_BN_B;  //!< [rad/s] absolute rate of the stage, body axes
+  Vec3<T> omega_BO_B;  //!< [rad/s] rate relative to the orbital frame, body axes
+  Vec3<T> dB_B_dt;     //!< [T/s] rate of the body components of the field: C_OBᵀ (dB_O/dt) − omega_BO_B × B_B
 };
 
 }  // namespace attsim

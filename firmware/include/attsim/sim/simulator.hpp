@@ -73,7 +73,7 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
     if ((s = validate_extras(extra...)) != Status::ok) return s;
     // p and the extras are valid: from here on nothing can fail, so the members are written in place.
     sys_.set_orbit(p.inertia, p.orbit, p.field);
-    std::apply([&](auto&... m) { (from_params(m, p), ...); }, sys_.torques.models);
+    std::apply([&](auto&... m) { (from_params<Extra...>(m, p), ...); }, sys_.torques.models);
     ((sys_.torques.template get<Extra>() = extra), ...);
     sys_.torques.prepare();
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
@@ -186,7 +186,7 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
 
   /// Each model's torque at the current state and time [N m].
   TorqueTelemetry<Models> torques() const noexcept {
-    const TorqueContext<T> c = sys_.context(x_, time());
+    const typename Dynamics::Context c = sys_.context(x_, time());
     TorqueTelemetry<Models> out;
     sys_.torques.contributions(c, x_.data() + 7, out.each);
     // A disabled model contributes an exact zero, so this is the sum the right-hand side forms, in the
@@ -205,8 +205,9 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
     return s != Status::ok ? s : validate_extras(rest...);
   }
 
-  /// A standard torque from its member of p; any other model default-constructed.
-  template <typename M> static void from_params(M& m, const SimulatorParams<T>& p) noexcept {
+  /// A standard torque from its member of p; a model given as an extra is left for its assignment; any
+  /// other model default-constructed.
+  template <typename... Extra, typename M> static void from_params(M& m, const SimulatorParams<T>& p) noexcept {
     if constexpr (std::is_same_v<M, GravityGradient<T>>) {
       m = p.gravity_gradient;
     } else if constexpr (std::is_same_v<M, PermanentDipole<T>>) {
@@ -215,7 +216,7 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
       m = p.shell;
     } else if constexpr (std::is_same_v<M, AerodynamicDrag<T>>) {
       m = p.aero;
-    } else {
+    } else if constexpr (!(std::is_same_v<M, Extra> || ...)) {
       m = M{};
     }
   }

@@ -25,12 +25,13 @@ template <typename T> struct EddyCurrentDamping {
   static constexpr bool needs_rates = true;    //!< reads dB_B/dt
   static constexpr bool conservative = false;  //!< dissipates kinetic energy
 
-  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c) const noexcept { return c.B_B.cross(M * c.dB_B_dt); }
+  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const RateContext<T>& c) const noexcept { return c.B_B.cross(M * c.dB_B_dt); }
 
   /// Sets M = m I, m [S m^4] (enables nothing).
   void set_isotropic(T m) noexcept { M = m * Mat3<T>::Identity(); }
 
   Status validate() const noexcept {
+    detail::link_passive_status_names();  // this program reports the tensor's statuses by name
     if (!all_finite(M)) return Status::non_finite_parameter;
     const T scale = M.cwiseAbs().maxCoeff();
     const T tol = T(64) * Eigen::NumTraits<T>::epsilon() * scale;

@@ -141,7 +141,7 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
 
   /// (Σ m_i) × B_B [N m] with m_i = (B_i V_i/μ0) ê_i, and dB_i/dt into dB [T/s] (zero past count).
   /// Always inlined into the right-hand side, so that the context stays in registers.
-  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c, const T* B, T* dB) const noexcept {
+  ATTSIM_ALWAYS_INLINE Vec3<T> torque(const RateContext<T>& c, const T* B, T* dB) const noexcept {
     // Read once: the stores into dB could otherwise alias them.
     const T b0 = c.B_B(0), b1 = c.B_B(1), b2 = c.B_B(2);
     const T d0 = c.dB_B_dt(0), d1 = c.dB_B_dt(1), d2 = c.dB_B_dt(2);
@@ -166,7 +166,7 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
 
   /// B_i(0): the given initial flux density, else the limb of the initial sign of Ḣ at the initial H
   /// (ascending when Ḣ >= 0).
-  void initial_state(const TorqueContext<T>& c, T* B) const noexcept {
+  void initial_state(const RateContext<T>& c, T* B) const noexcept {
     for (int i = 0; i < Capacity; ++i) B[i] = T(0);
     for (int i = 0; i < count; ++i) {
       const HysteresisRod<T>& r = rods[i];
@@ -199,7 +199,7 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
   }
 
   /// Largest |ΔH|/H_c a step dt [s] makes at context c (rates filled): keep it well below 1.
-  T max_step_ratio(const TorqueContext<T>& c, T dt) const noexcept {
+  T max_step_ratio(const RateContext<T>& c, T dt) const noexcept {
     T worst = T(0);
     for (int i = 0; i < count; ++i) {
       const T r = std::fabs(coefficients[i].h_B.dot(c.dB_B_dt)) * dt / coefficients[i].coercivity;
@@ -209,6 +209,7 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
   }
 
   Status validate() const noexcept {
+    detail::link_passive_status_names();  // this program reports the rods' statuses by name
     if (count < 0 || count > Capacity) return Status::too_many_rods;
     for (int i = 0; i < count; ++i) {
       const Status s = rods[i].validate();

@@ -1,0 +1,168 @@
+// c_api_passive.cpp — the extern "C" passive-magnetic API of attsim/attsim.h (attsim_passive_*) over
+// attsim::Simulator<T, PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>. A translation unit of its own, so a
+// program that uses only the standard C API links none of it.
+#include <cstdint>
+#include <new>
+
+#include "c_api_internal.hpp"
+
+namespace {
+
+using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
+
+// --- The passive-magnetic set -------------------------------------------------------------------
+
+template <typename T> attsim_status passive_params_default(typename Api<T>::PassiveParams* p) {
+  if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
+  params_default<T>(&p->standard);
+  p->rods_enabled = 0;
+  p->rod_count = 0;
+  for (typename Api<T>::Rod& r : p->rods) {
+    r.axis[0] = T(1);
+    r.axis[1] = r.axis[2] = T(0);
+    r.volume = r.coercivity = r.remanence = r.saturation = T(0);
+    r.has_initial_flux_density = 0;
+    r.initial_flux_density = T(0);
+  }
+  p->eddy_enabled = 0;
+  for (T& m : p->eddy_tensor) m = T(0);
+  return ATTSIM_OK;
+}
+
+template <typename T>
+void to_models(const typename Api<T>::PassiveParams& c, attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>& rods,
+               attsim::EddyCurrentDamping<T>& eddy) {
+  rods.enabled = c.rods_enabled != 0;
+  rods.count = c.rod_count;
+  for (int i = 0; i < ATTSIM_ROD_CAPACITY; ++i) {
+    const typename Api<T>::Rod& r = c.rods[i];
+    attsim::HysteresisRod<T>& m = rods.rods[i];
+    m.axis_B = vec3<T>(r.axis);
+    m.volume = r.volume;
+    m.coercivity = r.coercivity;
+    m.remanence = r.remanence;
+    m.saturation = r.saturation;
+    m.has_initial_flux_density = r.has_initial_flux_density != 0;
+    m.initial_flux_density = r.initial_flux_density;
+  }
+  eddy.enabled = c.eddy_enabled != 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) eddy.M(i, j) = c.eddy_tensor[3 * i + j];
+}
+
+template <typename T>
+attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typename Api<T>::PassiveParams* c) {
+  if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
+  attsim::SimulatorParams<T> p;
+  Status s = to_params<T>(c->standard, p);
+  if (s != Status::ok) return to_c(s);
+  if ((s = attsim::validate(p)) != Status::ok) return to_c(s);
+  attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY> rods;
+  attsim::EddyCurrentDamping<T> eddy;
+  to_models<T>(*c, rods, eddy);
+  if ((s = rods.validate()) != Status::ok || (s = eddy.validate()) != Status::ok) return to_c(s);
+  // Default-initialised in place (no temporary of the slot's size on the stack).
+  PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>;
+  out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
+  out->magic = kPassiveMagic;
+  return ATTSIM_OK;
+}
+
+template <typename Storage, typename SlotT> SlotT* passive_ready(Storage* storage, attsim_status& status) {
+  if (storage == nullptr) {
+    status = ATTSIM_NULL_ARGUMENT;
+    return nullptr;
+  }
+  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
+  if (s->magic != kPassiveMagic) {
+    status = ATTSIM_NOT_INITIALISED;
+    return nullptr;
+  }
+  status = ATTSIM_OK;
+  return s;
+}
+
+template <typename T> attsim_status passive_step(typename Api<T>::PassiveStorage* storage, std::uint32_t n) {
+  attsim_status st;
+  PassiveSlot<T>* s = passive_ready<typename Api<T>::PassiveStorage, PassiveSlot<T>>(storage, st);
+  return s == nullptr ? st : to_c(s->sim.step(n));
+}
+
+template <typename T, typename Out, typename F>
+attsim_status passive_read(const typename Api<T>::PassiveStorage* storage, const Out* out, F f) {
+  attsim_status st;
+  const PassiveSlot<T>* s = passive_ready<const typename Api<T>::PassiveStorage, const PassiveSlot<T>>(storage, st);
+  if (s == nullptr) return st;
+  if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
+  return f(s->sim);
+}
+
+template <typename T> attsim_status passive_torques_out(const PassiveSim<T>& m, typename Api<T>::PassiveTorques& out) {
+  const auto tt = m.torques();
+  typename Api<T>::PassiveTorques r;
+  const attsim_status st = torques_out<T>(tt, r.standard);
+  if (st != ATTSIM_OK) return st;
+  copy3<T>(tt.template of<attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>>(), r.rods);
+  copy3<T>(tt.template of<attsim::EddyCurrentDamping<T>>(), r.eddy);
+  out = r;
+  return ATTSIM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
+#define ATTSIM_DEFINE_PASSIVE_C_API(S, T)                                                                \
+  attsim_status attsim_passive_params_default_##S(attsim_passive_params_##S* p) { return passive_params_default<T>(p); } \
+  attsim_status attsim_passive_init_##S(attsim_passive_sim_##S* sim, const attsim_passive_params_##S* p) { \
+    return passive_init<T>(sim, p);                                                                    \
+  }                                                                                                    \
+  attsim_status attsim_passive_step_##S(attsim_passive_sim_##S* sim, uint32_t n) { return passive_step<T>(sim, n); } \
+  attsim_status attsim_passive_get_quaternion_##S(const attsim_passive_sim_##S* sim, T q_OB[4]) {       \
+    return passive_read<T>(sim, q_OB, [&](const PassiveSim<T>& m) {                                    \
+      const attsim::Vec4<T> q = m.q_OB();                                                              \
+      for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                      \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_rate_##S(const attsim_passive_sim_##S* sim, T omega_BN_B[3]) {       \
+    return passive_read<T>(sim, omega_BN_B, [&](const PassiveSim<T>& m) {                              \
+      copy3<T>(m.omega_BN_B(), omega_BN_B);                                                            \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_angles_##S(const attsim_passive_sim_##S* sim, T angles[3]) {         \
+    return passive_read<T>(sim, angles, [&](const PassiveSim<T>& m) {                                  \
+      copy3<T>(m.angles(), angles);                                                                    \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_time_##S(const attsim_passive_sim_##S* sim, T* t) {                  \
+    return passive_read<T>(sim, t, [&](const PassiveSim<T>& m) {                                       \
+      *t = m.time();                                                                                   \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_energy_##S(const attsim_passive_sim_##S* sim, T* energy) {           \
+    return passive_read<T>(sim, energy, [&](const PassiveSim<T>& m) { return to_c(m.energy(*energy)); }); \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_torques_##S(const attsim_passive_sim_##S* sim, attsim_passive_torques_##S* out) { \
+    return passive_read<T>(sim, out, [&](const PassiveSim<T>& m) { return passive_torques_out<T>(m, *out); }); \
+  }                                                                                                    \
+  attsim_status attsim_passive_get_rods_##S(const attsim_passive_sim_##S* sim, T B[ATTSIM_ROD_CAPACITY], \
+                                            uint32_t* held) {                                          \
+    return passive_read<T>(sim, B, [&](const PassiveSim<T>& m) {                                       \
+      if (held == nullptr) return ATTSIM_NULL_ARGUMENT;                                                \
+      const T* s = m.template state_of<attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>>();               \
+      for (int i = 0; i < ATTSIM_ROD_CAPACITY; ++i) B[i] = s[i];                                       \
+      *held = m.held_mask();                                                                           \
+      return ATTSIM_OK;                                                                                \
+    });                                                                                                \
+  }
+
+ATTSIM_DEFINE_PASSIVE_C_API(f, float)
+ATTSIM_DEFINE_PASSIVE_C_API(d, double)
+// NOLINTEND(bugprone-macro-parentheses)
+
+}  // extern "C"
