@@ -38,6 +38,8 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_BUDGET_float "text=8192;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
+  # The passive-magnetic program (rods, eddy currents; its own row): 12 KiB text, 1 KiB state, 640 B stack.
+  set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1024;stack=640")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)
