@@ -11,14 +11,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Floating-point contraction (fused multiply-add) for all code: empty keeps the compiler's default (GCC
-# contracts C++ wherever the target has FMA: Arm, not baseline x86-64). The Linux cross presets set
-# "off" so that their CppUTest suites run the host's arithmetic (docs/integration.md).
-set(ATTSIM_FP_CONTRACT "" CACHE STRING "-ffp-contract= value for all code (off, fast; empty: compiler default)")
-if(NOT ATTSIM_FP_CONTRACT STREQUAL "")  # "off" is a false value to if(), so compare
-  add_compile_options(-ffp-contract=${ATTSIM_FP_CONTRACT})
-endif()
-
 add_subdirectory(firmware)
 
 if(ATTSIM_BUILD_HOST AND NOT CMAKE_CROSSCOMPILING)

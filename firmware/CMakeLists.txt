@@ -34,6 +34,14 @@ target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen m)  # libm: sqrt, sin
 target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
 target_compile_options(attsim_firmware PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
+# No contraction of a*b + c into fused multiply-adds, for the library and for every C++ translation unit
+# that includes its headers (an INTERFACE flag: the firmware is mostly templates, compiled in the
+# caller's files). GCC contracts by default in C++ wherever the target has FMA (every Arm core here, not
+# baseline x86-64), and where it fuses depends on inlining and scheduling: the float results would then
+# differ by target and by build, beyond what the golden tolerances are derived for, and the error-free
+# transformations of the compensated state update (integrators/compensated_sum.hpp) rely on every
+# operation being rounded as written. docs/integration.md gives the flags for other build systems.
+target_compile_options(attsim_firmware PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
 
 install(TARGETS attsim_firmware EXPORT attsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,6 +11,7 @@ set(firmware_tests
   torques/aerodynamic_drag_test
   dynamics/jacobi_integral_test
   integrators/rk4_order_test
+  integrators/compensated_sum_test
   sim/simulator_params_test
   sim/simulator_step_test
   sim/invariants_test
@@ -32,3 +33,16 @@ set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+
+# The firmware headers refuse the flags that delete the finiteness guards and the compensated update
+# (core/fp_model.hpp): each test builds an object with the flag and passes only on the header's #error.
+foreach(flag fast-math finite-math-only)
+  string(REPLACE "-" "_" id ${flag})
+  add_library(firmware_refuses_${id} OBJECT EXCLUDE_FROM_ALL core/refuses_fast_math.cpp)
+  target_link_libraries(firmware_refuses_${id} PRIVATE attsim::firmware)
+  target_compile_options(firmware_refuses_${id} PRIVATE -f${flag})
+  add_test(NAME firmware_core_refuses_${id}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target firmware_refuses_${id})
+  set_tests_properties(firmware_core_refuses_${id} PROPERTIES
+    PASS_REGULAR_EXPRESSION "attsim: the firmware must not be compiled with -f${flag}")
+endforeach()

@@ -1,4 +1,5 @@
-// simulator_step_test.cpp — the fixed-step loop: tick time, normalisation, all-or-nothing steps.
+// simulator_step_test.cpp — the fixed-step loop: tick time, normalisation, all-or-nothing steps (the
+// state and its error term).
 #include <cmath>
 #include <cstring>
 
@@ -38,9 +39,10 @@ TEST(SimulatorStep, AStepThatWouldOverflowIsRejectedAndTheStateIsBitIdentical) {
   p.omega_BN_B = Vec3<double>(1e160, 2e160, -1e160);  // finite, but ω × Jω overflows
   attsim::Simulator<double> sim;
   CHECK(sim.init(p) == Status::ok);
-  const attsim::StateVector<double> before = sim.state();
+  const attsim::StateVector<double> before = sim.state(), error_before = sim.error_term();
   CHECK(sim.step(3) == Status::non_finite_state);
   CHECK(std::memcmp(before.data(), sim.state().data(), sizeof(double) * 7) == 0);
+  CHECK(std::memcmp(error_before.data(), sim.error_term().data(), sizeof(double) * 7) == 0);
   CHECK(sim.ticks() == 0u);
   CHECK(sim.faulted());
   CHECK(sim.step(1) == Status::simulator_faulted);
@@ -57,10 +59,12 @@ TEST(SimulatorStep, AFailureLateInAMultiStepCallRollsTheWholeCallBack) {
   attsim::Simulator<float> sim;
   CHECK(sim.init(p) == Status::ok);
   CHECK(sim.step(1) == Status::ok);
-  const attsim::StateVector<float> before = sim.state();
+  const attsim::StateVector<float> before = sim.state(), error_before = sim.error_term();
+  CHECK(error_before != attsim::StateVector<float>::Zero());  // the error term is part of what is restored
   const std::uint32_t ticks = sim.ticks();
   CHECK(sim.step(1000000) == Status::non_finite_state);
   CHECK(std::memcmp(before.data(), sim.state().data(), sizeof(float) * 7) == 0);
+  CHECK(std::memcmp(error_before.data(), sim.error_term().data(), sizeof(float) * 7) == 0);
   CHECK(sim.ticks() == ticks);
 }
 

@@ -6,6 +6,8 @@
 // no Eigen operation ever needs the heap.
 #pragma once
 
+#include "attsim/core/fp_model.hpp"  // refuses -ffast-math and -ffinite-math-only
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 

@@ -7,8 +7,14 @@
 // step(n) is all-or-nothing: either n steps are taken, or the state, the time and the tick count are
 // left exactly as they were and the error is returned (and latched: later steps return
 // simulator_faulted until init() is called again). A step fails with non_finite_state when the new
-// state, the quaternion's norm before renormalisation, or the time at the end of the call would not be
-// a finite number.
+// state, the quaternion's squared norm, or the time at the end of the call would not be a finite number.
+//
+// The state update is compensated (integrators/compensated_sum.hpp): the state is carried as x + e,
+// so the rounding of x + dx is not lost at every step. The stored quaternion is not renormalised at
+// every step (a renormalisation rounds q again, which is exactly what the compensation removes): the
+// direction cosines divide by |q|², so every result is independent of |q|, and q is brought back to
+// unit norm, through the same compensated sum, only when | |q|² − 1 | exceeds renormalise_above.
+// q_OB() reads the quaternion out normalised.
 #pragma once
 
 #include <cmath>
@@ -21,6 +27,7 @@
 #include "attsim/dynamics/attitude_dynamics.hpp"
 #include "attsim/dynamics/jacobi_integral.hpp"
 #include "attsim/dynamics/torque_set.hpp"
+#include "attsim/integrators/compensated_sum.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/sim/simulator_params.hpp"
@@ -47,6 +54,10 @@ template <typename T> class Simulator {
   using Dynamics = AttitudeDynamics<T, StandardTorques<T>>;
 
   static constexpr std::uint32_t max_steps_per_call = 1u << 24;  //!< step(n) refuses larger n
+  /// [-] bound on | |q|² − 1 | of the stored quaternion; past it, step() renormalises q. 2^-10 keeps q
+  /// far inside the range where |q|² is accurate, and RK4 on a slow attitude motion drifts |q| by less
+  /// than 1e-4 over 10^5 steps, so the renormalisation is rare.
+  static constexpr T renormalise_above = T(1) / T(1024);
 
   /// Validates p and sets the simulator up; on error the simulator is left as it was.
   Status init(const SimulatorParams<T>& p) noexcept {
@@ -58,6 +69,7 @@ template <typename T> class Simulator {
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
     x_.template head<4>() = q_scaled / q_scaled.norm();
     x_.template tail<3>() = p.omega_BN_B;
+    e_.setZero();
     clock_.t0 = p.t0;
     clock_.dt = p.dt;
     clock_.ticks = 0;
@@ -76,23 +88,28 @@ template <typename T> class Simulator {
       faulted_ = true;
       return Status::non_finite_state;
     }
-    const StateVector<T> x_start = x_;
+    const StateVector<T> x_start = x_, e_start = e_;
     const std::uint32_t ticks_start = clock_.ticks;
     for (std::uint32_t i = 0; i < n; ++i) {
-      StateVector<T> x_next;
-      stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
-      Vec4<T> q = x_next.template head<4>();
-      const T q_norm2 = q.squaredNorm();  // outside the normal range, q / |q| is zero or inaccurate
-      q *= inverse_norm(q_norm2);
-      x_next.template head<4>() = q;
-      if (!all_finite(x_next) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
+      StateVector<T> dx;
+      stepper_.increment(sys_, x_, clock_.time(), clock_.dt, dx);
+      compensated_add(x_, e_, dx);
+      const T q_norm2 = x_.template head<4>().squaredNorm();
+      if (!(std::fabs(q_norm2 - T(1)) <= renormalise_above)) {
+        // The correction q (1/|q| − 1) goes through the compensated sum too, so the error term is kept.
+        // Outside the normal range, |q|² is zero or inaccurate: that is a failure below.
+        dx.setZero();
+        dx.template head<4>() = x_.template head<4>() * (inverse_norm(q_norm2) - T(1));
+        compensated_add(x_, e_, dx);
+      }
+      if (!all_finite(x_) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
         x_ = x_start;
+        e_ = e_start;
         clock_.ticks = ticks_start;
         faulted_ = true;
         return Status::non_finite_state;
       }
-      x_ = x_next;
       ++clock_.ticks;
     }
     return Status::ok;
@@ -101,9 +118,14 @@ template <typename T> class Simulator {
   bool initialised() const noexcept { return initialised_; }  //!< init() succeeded
   bool faulted() const noexcept { return faulted_; }          //!< a step failed since init()
 
-  Vec4<T> q_OB() const noexcept { return x_.template head<4>(); }          //!< [-] attitude of B in O
+  /// [-] attitude of B in O, unit (the stored quaternion's norm is within renormalise_above of 1).
+  Vec4<T> q_OB() const noexcept {
+    const Vec4<T> q = x_.template head<4>();
+    return q * inverse_norm(q.squaredNorm());
+  }
   Vec3<T> omega_BN_B() const noexcept { return x_.template tail<3>(); }    //!< [rad/s] absolute rate
-  const StateVector<T>& state() const noexcept { return x_; }             //!< (q_OB, omega_BN_B)
+  const StateVector<T>& state() const noexcept { return x_; }             //!< stored (q_OB, omega_BN_B)
+  const StateVector<T>& error_term() const noexcept { return e_; }        //!< what rounding x_ has lost
   T time() const noexcept { return clock_.time(); }                       //!< [s] current time
   std::uint32_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
   const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
@@ -139,8 +161,9 @@ template <typename T> class Simulator {
 
  private:
   Dynamics sys_;                               //!< right-hand side with its parameters
-  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffers
-  StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B)
+  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffer
+  StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B), |q|² within 1 ± renormalise_above
+  StateVector<T> e_ = StateVector<T>::Zero();  //!< error term: the state is x_ + e_ (compensated_add)
   TickClock<T> clock_;                         //!< t = t0 + ticks·dt
   bool initialised_ = false;                   //!< init() succeeded
   bool faulted_ = false;                       //!< a step failed
