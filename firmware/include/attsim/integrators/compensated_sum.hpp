@@ -17,18 +17,31 @@
 // the compensation is folded away.
 #pragma once
 
+#include <utility>
+
 #include "attsim/core/fp_model.hpp"
 
 namespace attsim {
 
-/// x + e ← x + e + dx componentwise, for any fixed-size vector; e is the error term carried with x.
+/// x + e ← x + e + dx for one component; e is the error term carried with x.
+template <typename T> inline void compensated_add_component(T& x, T& e, T dx) noexcept {
+  const T y = dx + e;
+  const T s = x + y;
+  e = y - (s - x);
+  x = s;
+}
+
+namespace detail {
+template <typename Vector, int... I>
+inline void compensated_add_each(Vector& x, Vector& e, const Vector& dx, std::integer_sequence<int, I...>) noexcept {
+  (compensated_add_component(x(I), e(I), dx(I)), ...);  // unrolled: one independent chain per component
+}
+}  // namespace detail
+
+/// x + e ← x + e + dx componentwise, for a vector of any fixed size; e is the error term carried with x.
 template <typename Vector> inline void compensated_add(Vector& x, Vector& e, const Vector& dx) noexcept {
-  for (int i = 0; i < x.size(); ++i) {
-    const auto y = dx(i) + e(i);
-    const auto s = x(i) + y;
-    e(i) = y - (s - x(i));
-    x(i) = s;
-  }
+  static_assert(Vector::SizeAtCompileTime > 0, "compensated_add: fixed-size vectors only");
+  detail::compensated_add_each(x, e, dx, std::make_integer_sequence<int, Vector::SizeAtCompileTime>{});
 }
 
 }  // namespace attsim
