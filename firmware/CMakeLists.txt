@@ -34,14 +34,19 @@ target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen m)  # libm: sqrt, sin
 target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
 target_compile_options(attsim_firmware PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
-# No contraction of a*b + c into fused multiply-adds, for the library and for every C++ translation unit
-# that includes its headers (an INTERFACE flag: the firmware is mostly templates, compiled in the
-# caller's files). GCC contracts by default in C++ wherever the target has FMA (every Arm core here, not
-# baseline x86-64), and where it fuses depends on inlining and scheduling: the float results would then
-# differ by target and by build, beyond what the golden tolerances are derived for, and the error-free
-# transformations of the compensated state update (integrators/compensated_sum.hpp) rely on every
-# operation being rounded as written. docs/integration.md gives the flags for other build systems.
-target_compile_options(attsim_firmware PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+# Contraction of a*b + c into fused multiply-adds, pinned for the library and for every C++ translation
+# unit that includes its headers (a PUBLIC flag: the firmware is mostly templates, compiled in the
+# caller's files), so that no compiler's or language mode's default decides it (GCC: fast in C++, off in
+# ISO C; Clang: on). "fast" by default: the compensated state update has no product to fuse, so it holds
+# with contraction (integrators/compensated_sum.hpp; its test runs on every target with CppUTest), and
+# on the M4F "off" costs 560 B of text and 120 instructions per step (docs/integration.md). The Linux
+# cross presets pin "off", so that the CppUTest suites, tuned on the host, run the host's arithmetic.
+set(ATTSIM_FP_CONTRACT fast CACHE STRING "-ffp-contract= for the firmware and its users (fast or off)")
+set_property(CACHE ATTSIM_FP_CONTRACT PROPERTY STRINGS fast off)
+if(NOT ATTSIM_FP_CONTRACT MATCHES "^(fast|off)$")
+  message(FATAL_ERROR "attsim: ATTSIM_FP_CONTRACT must be fast or off, not '${ATTSIM_FP_CONTRACT}'")
+endif()
+target_compile_options(attsim_firmware PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=${ATTSIM_FP_CONTRACT}>)
 
 install(TARGETS attsim_firmware EXPORT attsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -6,8 +6,8 @@
 //     -ffast-math) the compiler assumes no NaN or infinity exists and folds every check to "finite";
 //   - the compensated state update (integrators/compensated_sum.hpp): under -ffast-math the compiler
 //     may reassociate y − ((x + y) − x) to zero, which reduces float to plain summation.
-// So the headers refuse both flags. Contraction into fused multiply-adds (-ffp-contract) is pinned
-// off by the firmware's CMake target for every translation unit that uses it (docs/integration.md).
+// So the headers refuse both flags. Contraction into fused multiply-adds (-ffp-contract) is pinned by
+// the firmware's CMake target for every translation unit that uses it (docs/integration.md).
 #pragma once
 
 #if defined(__FAST_MATH__)

@@ -12,9 +12,10 @@
 //
 // Compiler contract (docs/integration.md): the four operations must be rounded as written. A compiler
 // allowed to reassociate (-ffast-math, -fassociative-math) folds e to zero; the firmware headers refuse
-// -ffast-math and -ffinite-math-only (core/fp_contract.hpp), the firmware target passes
-// -ffp-contract=off to every user, and tests/firmware/integrators/compensated_sum_test.cpp fails when
-// the compensation is folded away.
+// -ffast-math and -ffinite-math-only (core/fp_model.hpp), and tests/firmware/integrators/
+// compensated_sum_test.cpp fails when the compensation is folded away. Contraction into fused
+// multiply-adds cannot fold it: the four operations contain no product (a fused y = dx + e, with dx a
+// product, is a more exact y, and the other three see y as one value).
 #pragma once
 
 #include <utility>

@@ -1,8 +1,8 @@
 // attsim/integrators/rk4.hpp — the classical fourth-order Runge–Kutta stepper.
 //
-// The stepper owns its stage derivative buffer (reused every step); the weighted sum of the stage
-// derivatives is a local of the step, and the stage states are formed in the output vector, which the
-// last line overwrites with the result. The system is any callable sys(x, dxdt, t). One call computes
+// The stepper owns its stage buffers (the stage derivative and the weighted sum of derivatives, reused
+// every step); the stage states are formed in the output vector, which the last line overwrites with
+// the result. The system is any callable sys(x, dxdt, t). One call computes
 // the step's increment dx = x(t + dt) − x(t) (or the new state) into a separate output, so the caller
 // can reject the result and keep x, and can add the increment through a compensated sum
 // (integrators/compensated_sum.hpp) instead of rounding it into x. Every stage evaluates the system
@@ -18,18 +18,17 @@ template <typename Vector> class Rk4 {
   template <typename System, typename T>
   void increment(const System& sys, const Vector& x, T t, T dt, Vector& dx) noexcept {
     const T half = dt / T(2);
-    Vector sum;           // k1 + 2 k2 + 2 k3 accumulated
     sys(x, k_, t);
-    sum = k_;
+    sum_ = k_;
     dx = x + half * k_;  // stage 2 state
     sys(dx, k_, t + half);
-    sum += T(2) * k_;
+    sum_ += T(2) * k_;
     dx = x + half * k_;  // stage 3 state
     sys(dx, k_, t + half);
-    sum += T(2) * k_;
+    sum_ += T(2) * k_;
     dx = x + dt * k_;  // stage 4 state
     sys(dx, k_, t + dt);
-    dx = (dt / T(6)) * (sum + k_);
+    dx = (dt / T(6)) * (sum_ + k_);
   }
 
   /// x_next = x(t + dt): the increment rounded into the state (plain summation). x_next may not alias x.
@@ -40,7 +39,8 @@ template <typename Vector> class Rk4 {
   }
 
  private:
-  Vector k_ = Vector::Zero();  //!< derivative at the current stage
+  Vector k_ = Vector::Zero();    //!< derivative at the current stage
+  Vector sum_ = Vector::Zero();  //!< k1 + 2 k2 + 2 k3 accumulated
 };
 
 }  // namespace attsim

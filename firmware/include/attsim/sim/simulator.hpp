@@ -98,9 +98,8 @@ template <typename T> class Simulator {
       if (!(std::fabs(q_norm2 - T(1)) <= renormalise_above)) {
         // The correction q (1/|q| − 1) goes through the compensated sum too, so the error term is kept.
         // Outside the normal range, |q|² is zero or inaccurate: that is a failure below.
-        dx.setZero();
-        dx.template head<4>() = x_.template head<4>() * (inverse_norm(q_norm2) - T(1));
-        compensated_add(x_, e_, dx);
+        const T scale = T(1) / std::sqrt(q_norm2) - T(1);
+        for (int j = 0; j < 4; ++j) compensated_add_component(x_(j), e_(j), x_(j) * scale);
       }
       if (!all_finite(x_) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
@@ -121,7 +120,7 @@ template <typename T> class Simulator {
   /// [-] attitude of B in O, unit (the stored quaternion's norm is within renormalise_above of 1).
   Vec4<T> q_OB() const noexcept {
     const Vec4<T> q = x_.template head<4>();
-    return q * inverse_norm(q.squaredNorm());
+    return q / std::sqrt(q.squaredNorm());
   }
   Vec3<T> omega_BN_B() const noexcept { return x_.template tail<3>(); }    //!< [rad/s] absolute rate
   const StateVector<T>& state() const noexcept { return x_; }             //!< stored (q_OB, omega_BN_B)
@@ -130,7 +129,8 @@ template <typename T> class Simulator {
   std::uint32_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
   const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
 
-  Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(q_OB()); }       //!< [-] v_O = C_OB v_B
+  /// [-] v_O = C_OB v_B (from the stored quaternion: the direction cosines divide by |q|² themselves).
+  Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(x_.template head<4>()); }
   Vec3<T> angles() const noexcept { return angles_from_dcm<T>(C_OB()); }         //!< [rad] (α, β, γ)
 
   /// omega_BO_B [rad/s], the rate relative to the orbital frame.
@@ -161,7 +161,7 @@ template <typename T> class Simulator {
 
  private:
   Dynamics sys_;                               //!< right-hand side with its parameters
-  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffer
+  Rk4<StateVector<T>> stepper_;                //!< RK4 stage buffers
   StateVector<T> x_ = StateVector<T>::Zero();  //!< current (q_OB, omega_BN_B), |q|² within 1 ± renormalise_above
   StateVector<T> e_ = StateVector<T>::Zero();  //!< error term: the state is x_ + e_ (compensated_add)
   TickClock<T> clock_;                         //!< t = t0 + ticks·dt
