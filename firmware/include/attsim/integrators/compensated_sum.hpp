@@ -18,8 +18,6 @@
 // product, is a more exact y, and the other three see y as one value).
 #pragma once
 
-#include <utility>
-
 #include "attsim/core/fp_model.hpp"
 
 namespace attsim {
@@ -32,17 +30,11 @@ template <typename T> inline void compensated_add_component(T& x, T& e, T dx) no
   x = s;
 }
 
-namespace detail {
-template <typename Vector, int... I>
-inline void compensated_add_each(Vector& x, Vector& e, const Vector& dx, std::integer_sequence<int, I...>) noexcept {
-  (compensated_add_component(x(I), e(I), dx(I)), ...);  // unrolled: one independent chain per component
-}
-}  // namespace detail
-
 /// x + e ← x + e + dx componentwise, for a vector of any fixed size; e is the error term carried with x.
+/// A loop, not unrolled: on the M4F the unrolled form saves 29 instructions per step but costs flash,
+/// and flash is the tighter budget there (docs/performance.md).
 template <typename Vector> inline void compensated_add(Vector& x, Vector& e, const Vector& dx) noexcept {
-  static_assert(Vector::SizeAtCompileTime > 0, "compensated_add: fixed-size vectors only");
-  detail::compensated_add_each(x, e, dx, std::make_integer_sequence<int, Vector::SizeAtCompileTime>{});
+  for (int i = 0; i < x.size(); ++i) compensated_add_component(x(i), e(i), dx(i));
 }
 
 }  // namespace attsim
