@@ -36,3 +36,7 @@ target_compile_options(attsim_bench_work_precision PRIVATE ${ATTSIM_WARNINGS})
 add_executable(attsim_bench_flops flop_count.cpp)
 target_link_libraries(attsim_bench_flops PRIVATE attsim_bench_common)
 target_compile_options(attsim_bench_flops PRIVATE ${ATTSIM_WARNINGS})
+
+add_executable(attsim_bench_float_gain float_gain.cpp)
+target_link_libraries(attsim_bench_float_gain PRIVATE attsim_bench_common attsim_host_cli)
+target_compile_options(attsim_bench_float_gain PRIVATE ${ATTSIM_WARNINGS})

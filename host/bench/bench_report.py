@@ -124,6 +124,19 @@ def table(title, header, rows):
         print("  ".join(str(x).rjust(w) if i else str(x).ljust(w) for i, (x, w) in enumerate(zip(r, widths))))
 
 
+def work_precision_rows(rows):
+    """One line per dt: the max errors of double, float with the plain update and float (compensated),
+    with the cost of the double and float runs."""
+    by = {(r["scalar"], r["dt_s"]): r for r in rows}
+    out = []
+    for dt in sorted({r["dt_s"] for r in rows}):
+        d, fp, f = by[("double", dt)], by[("float_plain", dt)], by[("float", dt)]
+        out.append([f"{dt:g}", f"{d['max_angle_error_rad']:.1e}", f"{fp['max_angle_error_rad']:.1e}",
+                    f"{f['max_angle_error_rad']:.1e}", f"{d['steps']:,}", f"{d['host_ms']:.2g} / {f['host_ms']:.2g}",
+                    f"{d['target_instructions']:.2g} / {f['target_instructions']:.2g}"])
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--host-build", default="build/bench", help="host build directory (ATTSIM_BUILD_BENCH=ON)")
@@ -195,6 +208,8 @@ def main():
     _, wp = run_json(lambda out: [wp_exe, out])
     result["commands"]["work_precision"] = wp_exe
     for r in wp["rows"]:
+        if r["scalar"] == "float_plain":  # the baseline update: an error column, not a product to cost
+            continue
         r["host_ms"] = round(r["steps"] * ns[f"{r['scalar']}_{r['case']}"] / 1e6, 3)
         target = "cortex-m4f_float" if r["scalar"] == "float" else "cortex-m7_double"
         r["target"] = target.split("_")[0]
@@ -244,9 +259,8 @@ def main():
            for c in cases])
     table(f"work-precision: default satellite, all torques, {wp['duration_s']:.0f} s, reference self-check "
           f"{wp['reference_self_check_rad']['all']:.1e} rad",
-          ["scalar", "dt [s]", "steps", "max error [rad]", "host ms", "target", "target instructions"],
-          [[r["scalar"], f"{r['dt_s']:g}", r["steps"], f"{r['max_angle_error_rad']:.2e}", f"{r['host_ms']:.1f}",
-            r["target"], f"{r['target_instructions']:.3g}"] for r in wp["rows"]])
+          ["dt [s]", "double [rad]", "float plain [rad]", "float [rad]", "steps", "host ms (double / float)",
+           "M7 / M4F instructions"], work_precision_rows(wp["rows"]))
     print("\ngoals (issue 6):")
     for name, g in result["goals"].items():
         figure = g.get("value", g.get("ratio"))

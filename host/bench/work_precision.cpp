@@ -2,7 +2,10 @@
 //
 // For the default satellite with all torques (equatorial orbit), over 56 800 s (10 orbits of 5677 s)
 // sampled every 100 s: the host reference (host/reference, long double RKF7(8), checked against a run
-// at a 100× tighter tolerance), then the firmware simulator in double and in float at dt = 0.1 … 10 s.
+// at a 100× tighter tolerance), then the firmware simulator in double and in float at dt = 0.1 … 10 s,
+// and in float the same right-hand side with the plain state update (plain_update.hpp: the increment
+// rounded into the state, q renormalised every step; scalar "float_plain"), the baseline of the
+// simulator's compensated update.
 // Each row: the maximum attitude error angle over the samples [rad] and the steps taken. The cost of a
 // row is its steps times the cost of one step, which bench_report.py takes from the benchmarks (host ns
 // per step, target instructions per step). The inclined case is left out: its motion is sensitive to
@@ -16,6 +19,7 @@
 
 #include "attitude_error.hpp"
 #include "bench_cases.hpp"
+#include "plain_update.hpp"
 #include "reference/reference_propagator.hpp"
 #include "attsim/sim/simulator.hpp"
 
@@ -31,28 +35,29 @@ constexpr double steps_dt[] = {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};  //!< [s] ea
 /// One row of the table.
 struct Row {
   std::string mix;         //!< torque mix name
-  std::string scalar;      //!< "double" or "float"
+  std::string scalar;      //!< "double", "float" or "float_plain"
   double dt = 0;           //!< [s]
   std::uint64_t steps = 0; //!< steps over the run
   double max_angle_error_rad = 0;  //!< [rad] over the samples
   bool ok = true;          //!< every step succeeded
 };
 
-/// The firmware in scalar T at step dt against the reference samples.
-template <typename T> Row run(TorqueMix mix, double dt, const ref::ReferenceRun& reference) {
+/// The firmware in scalar T at step dt against the reference samples; with `plain`, the plain update.
+template <typename T> Row run(TorqueMix mix, double dt, const ref::ReferenceRun& reference, bool plain = false) {
   attsim::SimulatorParams<T> p = attsim::host::bench::bench_params<T>(mix);
   p.dt = static_cast<T>(dt);
   Row row;
   row.mix = attsim::host::bench::mix_name(mix);
-  row.scalar = sizeof(T) == sizeof(float) ? "float" : "double";
+  row.scalar = sizeof(T) == sizeof(float) ? (plain ? "float_plain" : "float") : "double";
   row.dt = dt;
   attsim::Simulator<T> sim;
   row.ok = sim.init(p) == attsim::Status::ok;
+  attsim::host::bench::PlainUpdateRun<T> baseline(sim, p.dt);
   const auto per_sample = static_cast<std::uint32_t>(std::lround(sample_every / dt));
   for (int k = 1; k <= samples && row.ok; ++k) {
-    row.ok = sim.step(per_sample) == attsim::Status::ok;
+    row.ok = plain ? baseline.step(per_sample) : sim.step(per_sample) == attsim::Status::ok;
     row.steps += per_sample;
-    const attsim::Vec4<T> q = sim.q_OB();
+    const attsim::Vec4<T> q = plain ? baseline.q_OB() : sim.q_OB();
     const attsim::Vec4<ref::Real> q_real = q.template cast<ref::Real>();
     const double angle = double(attsim::cli::attitude_error_angle(q_real, reference.samples[std::size_t(k)].C_OB));
     row.max_angle_error_rad = std::fmax(row.max_angle_error_rad, angle);
@@ -88,6 +93,7 @@ int main(int argc, char** argv) {
     reference_json += buf;
     for (double dt : steps_dt) rows.push_back(run<double>(mix, dt, reference));
     for (double dt : steps_dt) rows.push_back(run<float>(mix, dt, reference));
+    for (double dt : steps_dt) rows.push_back(run<float>(mix, dt, reference, true));
   }
   bool ok = true;
   for (const Row& r : rows) {

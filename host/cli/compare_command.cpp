@@ -1,7 +1,8 @@
 // compare_command.cpp — `attsim compare [SCENARIO] [--json] [--tolerance RAD]`.
 //
-// The firmware RK4 in double and in float against the reference over the scenario: a table (or one
-// JSON object) of the error figures, out/compare.csv (errors vs time) and out/compare.png. Exit status
+// The firmware RK4 in double and in float against the reference over the scenario, and the float
+// floor (the float right-hand side with a long double state and update: how far float can get): a
+// table (or one JSON object) of the error figures, out/compare.csv (errors vs time) and out/compare.png. Exit status
 // 2 when the double run's max attitude error exceeds --tolerance, 1 on bad input or a failed run.
 #include <cstdio>
 #include <memory>
@@ -76,6 +77,7 @@ void print_table(const host::Scenario& s, const Comparison& c, const CompareOpti
   };
   row("firmware RK4, double", c.double_run);
   row("firmware RK4, float", c.float_run);
+  row("float floor", c.float_floor);
   const ReferenceCheck& r = c.reference;
   std::printf("%-22s %14.3e %14s %15.3e %12.1e %11s %9.3f\n", "reference self-check", r.self_check_angle_rad, "",
               r.self_check_rate_rad_s, r.max_orthonormality_error, opt(r.energy_relative_drift).c_str(),
@@ -93,12 +95,13 @@ void write_outputs(const Comparison& c, const CompareOptions& o, std::string& cs
   png = o.out_dir + "/compare.png";
   write_file_or_fail("compare", csv, [&](std::FILE* f) {
     std::fputs("t,double_angle_error_rad,double_rate_error_rad_s,float_angle_error_rad,float_rate_error_rad_s,"
-               "reference_self_check_rad\n", f);
+               "reference_self_check_rad,float_floor_angle_error_rad\n", f);
     for (std::size_t k = 0; k < c.t.size(); ++k) {
       const auto at = [k](const std::vector<double>& v) { return k < v.size() ? json_number(v[k]) : std::string(); };
-      std::fprintf(f, "%.17g,%s,%s,%s,%s,%s\n", c.t[k], at(c.double_run.angle_error_rad).c_str(),
+      std::fprintf(f, "%.17g,%s,%s,%s,%s,%s,%s\n", c.t[k], at(c.double_run.angle_error_rad).c_str(),
                    at(c.double_run.rate_error_rad_s).c_str(), at(c.float_run.angle_error_rad).c_str(),
-                   at(c.float_run.rate_error_rad_s).c_str(), at(c.reference.self_check_angle_series).c_str());
+                   at(c.float_run.rate_error_rad_s).c_str(), at(c.reference.self_check_angle_series).c_str(),
+                   at(c.float_floor.angle_error_rad).c_str());
     }
   });
 }
@@ -132,6 +135,7 @@ void run_compare(const CompareOptions& o) {
     j.add("pass", pass);
     j.add("double", firmware_json(c.double_run));
     j.add("float", firmware_json(c.float_run));
+    j.add("float_floor", firmware_json(c.float_floor));
     j.add("reference", reference_json(c.reference));
     j.add("csv", csv);
     if (plotted) j.add("png", png);

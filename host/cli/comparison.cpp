@@ -99,12 +99,74 @@ template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, co
 template FirmwareErrors firmware_errors<float>(const host::Scenario&, const reference::ReferenceRun&);
 template FirmwareErrors firmware_errors<double>(const host::Scenario&, const reference::ReferenceRun&);
 
+FirmwareErrors float_floor_errors(const host::Scenario& s, const reference::ReferenceRun& ref) {
+  using Wide = long double;
+  using WideState = StateVector<Wide>;
+  FirmwareErrors e;
+  Simulator<float> sim;  // its right-hand side, with the parameters rounded exactly as the firmware's
+  e.status = sim.init(host::params_cast<float>(s.params));
+  if (e.status != Status::ok) return e;
+  const auto& sys = sim.dynamics();
+  const auto f = [&sys](const WideState& x, Wide t, WideState& dxdt) {
+    StateVector<float> k;
+    sys(x.template cast<float>(), k, static_cast<float>(t));
+    dxdt = k.template cast<Wide>();
+  };
+  const Wide dt = static_cast<Wide>(s.params.dt), t0 = static_cast<Wide>(s.params.t0);
+  const std::uint64_t per = host::steps_per_output(s);
+  WideState x = sim.state().template cast<Wide>();
+  std::vector<double> energy;
+  bool energy_ok = true;
+  double sum_sq = 0.0;
+  const auto t_start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < ref.samples.size(); ++k) {
+    if (k > 0) {
+      for (std::uint64_t i = 0; i < per; ++i) {
+        const Wide t = t0 + static_cast<Wide>(e.steps) * dt;
+        WideState k1, k2, k3, k4;
+        f(x, t, k1);
+        f(x + (dt / 2) * k1, t + dt / 2, k2);
+        f(x + (dt / 2) * k2, t + dt / 2, k3);
+        f(x + dt * k3, t + dt, k4);
+        x += (dt / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+        x.template head<4>() /= x.template head<4>().norm();
+        ++e.steps;
+      }
+      if (!all_finite(x)) {
+        e.status = Status::non_finite_state;
+        break;
+      }
+    }
+    const reference::ReferenceSample& r = ref.samples[k];
+    const double angle = static_cast<double>(attitude_error_angle(Vec4<Real>(x.template head<4>()), r.C_OB));
+    const double rate = static_cast<double>((Vec3<Real>(x.template tail<3>()) - r.omega_BN_B).norm());
+    e.angle_error_rad.push_back(angle);
+    e.rate_error_rad_s.push_back(rate);
+    e.max_angle_error_rad = std::fmax(e.max_angle_error_rad, angle);
+    e.max_rate_error_rad_s = std::fmax(e.max_rate_error_rad_s, rate);
+    sum_sq += angle * angle;
+    e.max_quaternion_norm_error =
+        std::fmax(e.max_quaternion_norm_error, static_cast<double>(std::fabs(x.template head<4>().norm() - 1)));
+    if (jacobi_integral_defined(sys)) {  // the float integral at the state rounded to float
+      energy.push_back(static_cast<double>(jacobi_integral(sys, StateVector<float>(x.template cast<float>()),
+                                                           static_cast<float>(t0 + static_cast<Wide>(e.steps) * dt))));
+    } else {
+      energy_ok = false;
+    }
+  }
+  e.wall_time_s = seconds_since(t_start);
+  if (!e.angle_error_rad.empty()) e.rms_angle_error_rad = std::sqrt(sum_sq / static_cast<double>(e.angle_error_rad.size()));
+  if (energy_ok) e.energy_relative_drift = relative_drift(energy);
+  return e;
+}
+
 Comparison compare_scenario(const host::Scenario& s, const reference::ReferenceOptions& options) {
   Comparison c;
   const reference::ReferenceRun ref = checked_reference(s, options, c.reference);
   for (const reference::ReferenceSample& x : ref.samples) c.t.push_back(static_cast<double>(x.t));
   c.double_run = firmware_errors<double>(s, ref);
   c.float_run = firmware_errors<float>(s, ref);
+  c.float_floor = float_floor_errors(s, ref);
   return c;
 }
 

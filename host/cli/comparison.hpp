@@ -58,11 +58,18 @@ reference::ReferenceRun checked_reference(const host::Scenario& s, const referen
 /// The firmware run in scalar T over s against `ref` (sampled at report_times(s)).
 template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, const reference::ReferenceRun& ref);
 
-/// All of it: double and float runs and the checked reference.
+/// The float floor over s against `ref`: the firmware's float right-hand side (parameters rounded to
+/// float as the firmware rounds them, stage states and times rounded to float for each evaluation),
+/// with the state, the RK4 update and time carried in long double. No float state update can do
+/// better than the rounding of the right-hand side itself, so this is how far float can get.
+FirmwareErrors float_floor_errors(const host::Scenario& s, const reference::ReferenceRun& ref);
+
+/// All of it: double and float runs, the float floor and the checked reference.
 struct Comparison {
   std::vector<double> t;        //!< [s] report times
   FirmwareErrors double_run;    //!< the firmware in double
   FirmwareErrors float_run;     //!< the firmware in float
+  FirmwareErrors float_floor;   //!< float right-hand side, long double state and update
   ReferenceCheck reference;     //!< the reference's self-check
 };
 

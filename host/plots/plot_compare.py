@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""plot_compare.py CSV PNG — attitude error vs time of `attsim compare` (firmware double, float, and the
-reference self-check), log scale. Exit status 3 when matplotlib is missing, so the caller can say so."""
+"""plot_compare.py CSV PNG — attitude error vs time of `attsim compare` (firmware double, float, the float
+floor and the reference self-check), log scale. Exit status 3 when matplotlib is missing, so the caller can say so."""
 import sys
 
 from plotting import plt, read_rows, save_png  # exits with status 3 when matplotlib is missing
@@ -12,6 +12,7 @@ def main(csv_path, png_path):
     fig, ax = plt.subplots(figsize=(9, 5))
     series = [("double_angle_error_rad", "firmware RK4, double"),
               ("float_angle_error_rad", "firmware RK4, float"),
+              ("float_floor_angle_error_rad", "float floor (float right-hand side, long double state)"),
               ("reference_self_check_rad", "reference self-check (tol vs tol/100)")]
     for column, label in series:
         # Zeros cannot be drawn on a log axis; they are left out of the line.
