@@ -6,11 +6,20 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 demo: host                        ## the main job: the firmware against the reference, default satellite
 	./build/host/bin/attsim compare
 
-test: host                        ## everything CI checks
+# make test runs each stage through tests/ci/stage, which times it; the table and the total close the run.
+STAGE = tests/ci/stage
+TEST_STAGES = host-build:host host-tests:host-tests asan:asan fuzz-short:fuzz-short lint:lint cross:cross \
+              bench-check:bench-check
+test:                             ## everything CI checks, with the wall time of each stage
+	@rm -f build/make-test-stages.tsv
+	@for s in $(TEST_STAGES); do \
+	  $(STAGE) $${s%%:*} $(MAKE) --no-print-directory $${s#*:} || { $(STAGE) --summary; exit 1; }; \
+	done
+	@$(STAGE) --summary
+
+.PHONY: host-tests
+host-tests: host
 	ctest --preset host -j $(JOBS)
-	$(MAKE) asan fuzz-short lint
-	$(MAKE) cross
-	$(MAKE) bench-check
 
 deps:
 	./.ci/install-deps
@@ -45,17 +54,19 @@ cross: deps
 # runs what has a pass/fail answer without timing anything: the three implementations must agree, and
 # the flop counter must run.
 .PHONY: bench bench-build bench-check
-bench: bench-build
+bench: bench-build                # the campaign bench's programs build here only (not in make test)
+	cmake --build build/host -j $(JOBS) --target attsim_bench_campaign attsim
 	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
 
 bench-check: bench-build
-	./build/bench/host/bench/attsim_bench_step --benchmark_filter='^$$'
-	./build/bench/host/bench/attsim_bench_flops > /dev/null
+	./build/host/host/bench/attsim_bench_step --benchmark_filter='^$$'
+	./build/host/host/bench/attsim_bench_flops > /dev/null
 
+# The host programs of the bench build in the host tree (same flags), so make test compiles them once.
 bench-build: deps
 	./.ci/install-deps bench
-	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=RelWithDebInfo -DATTSIM_BUILD_BENCH=ON
-	cmake --build build/bench -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
+	cmake --preset host -DATTSIM_BUILD_BENCH=ON
+	cmake --build build/host -j $(JOBS) --target attsim_bench_step attsim_bench_flops \
 	  attsim_bench_work_precision attsim_insn_count
 	cmake -S host/bench/target -B build/bench-m4f --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
 	  -DATTSIM_BENCH_SCALAR=float

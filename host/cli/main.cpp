@@ -8,6 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/interrupt.hpp"
+#include "version.hpp"
+
 namespace attsim::cli {
 void add_scenario_command(CLI::App& app);  // scenario_command.cpp
 void add_simulate_command(CLI::App& app);  // simulate_command.cpp
@@ -16,6 +19,7 @@ void add_converge_command(CLI::App& app);  // converge_command.cpp
 void add_equilibria_command(CLI::App& app);  // host/equilibria/cli/equilibria_command.cpp
 void add_map_command(CLI::App& app);         // host/equilibria/cli/map_command.cpp
 void add_branches_command(CLI::App& app);    // host/equilibria/cli/branches_command.cpp
+void add_campaign_command(CLI::App& app);    // host/campaign/cli/campaign_command.cpp
 }  // namespace attsim::cli
 
 namespace {
@@ -24,6 +28,9 @@ namespace {
 int run(int argc, char** argv) {
   CLI::App app{"attsim — attitude simulation harness: firmware RK4 runs, reference comparisons, convergence"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("attsim ") + attsim::host::version() + " (git " +
+                                        attsim::host::git_revision() + ")",
+                       "Print the version and the git revision built, and exit");
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
   });
@@ -34,6 +41,7 @@ int run(int argc, char** argv) {
   attsim::cli::add_equilibria_command(app);
   attsim::cli::add_map_command(app);
   attsim::cli::add_branches_command(app);
+  attsim::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -48,6 +56,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  attsim::cli::install_interrupt_handlers();
   try {
     return run(argc, argv);
   } catch (...) {  // e.g. out of memory while the verbs are set up
