@@ -57,7 +57,7 @@ attsim_cli_case(simulate_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/short.tom
 
 # compare: the JSON names of the issue, the CSV, and exit status 2 beyond the tolerance.
 attsim_cli_case(compare_json ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/short.toml --json --out-dir ${work}/compare
-  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;float.max_angle_error_rad\\;reference.self_check_angle_rad\\;double.rms_angle_error_rad\\;double.max_rate_error_rad_s\\;double.max_quaternion_norm_error\\;double.energy_relative_drift\\;double.wall_time_s\\;reference.max_orthonormality_error\\;pass"
+  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;float.max_angle_error_rad\\;float_floor.max_angle_error_rad\\;reference.self_check_angle_rad\\;double.rms_angle_error_rad\\;double.max_rate_error_rad_s\\;double.max_quaternion_norm_error\\;double.energy_relative_drift\\;double.wall_time_s\\;reference.max_orthonormality_error\\;pass"
           -DCSV=${work}/compare/compare.csv -DCSV_ROWS=61 -DCLEAN_DIR=${work}/compare)
 attsim_cli_case(compare_beyond_tolerance ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/short.toml --tolerance 1e-30
   --no-plot --out-dir ${work}/tolerance
