@@ -18,34 +18,22 @@
 
 #include <stdint.h>
 
+#include "attsim/core/status_list.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Status codes; the same values as attsim::Status. */
+/* Status codes, ATTSIM_OK = 0 then one per line of attsim/core/status_list.h (the values of
+   attsim::Status). */
+#define ATTSIM_STATUS_ENUMERATOR_(CNAME, name, message) ATTSIM_##CNAME,
 typedef enum attsim_status {
-  ATTSIM_OK = 0,
-  ATTSIM_NON_FINITE_PARAMETER,
-  ATTSIM_NON_POSITIVE_INERTIA,
-  ATTSIM_INERTIA_TRIANGLE_VIOLATED,
-  ATTSIM_INVALID_TIME_STEP,
-  ATTSIM_ORBIT_BELOW_SURFACE,
-  ATTSIM_NON_POSITIVE_GRAVITY_CONSTANT,
-  ATTSIM_NON_POSITIVE_FIELD_RADIUS,
-  ATTSIM_INVALID_INITIAL_QUATERNION,
-  ATTSIM_ZERO_SHELL_AXIS,
-  ATTSIM_ASYMMETRIC_SUSCEPTIBILITY,
-  ATTSIM_NEGATIVE_DRAG_FORCE,
-  ATTSIM_NON_FINITE_STATE,
-  ATTSIM_NULL_ARGUMENT,
-  ATTSIM_NOT_INITIALISED,
-  ATTSIM_SIMULATOR_FAULTED,
-  ATTSIM_STEP_COUNT_TOO_LARGE,
-  ATTSIM_ENERGY_UNDEFINED,
+  ATTSIM_STATUS_LIST(ATTSIM_STATUS_ENUMERATOR_)
   /* Not a status: a negative 32-bit enumerator gives the enum the range of int, so that any int a
      caller passes is a value of the type (attsim_status_name answers "unknown"). */
   ATTSIM_STATUS_INT_RANGE_ = -0x7FFFFFFF - 1
 } attsim_status;
+#undef ATTSIM_STATUS_ENUMERATOR_
 
 /* Lower-case name of a status ("non_positive_inertia"); "unknown" for any other value. */
 const char* attsim_status_name(attsim_status s);
