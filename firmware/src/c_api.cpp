@@ -3,6 +3,7 @@
 // The opaque storage holds a Slot: a magic word written by a successful init (so a zeroed or
 // never-initialised struct is reported as not_initialised) and the simulator itself, constructed in
 // place. Nothing here allocates.
+#include <cstddef>
 #include <cstdint>
 #include <new>
 
@@ -50,59 +51,50 @@ template <typename T> void copy3(const attsim::Vec3<T>& v, T out[3]) {
 }
 template <typename T> attsim::Vec3<T> vec3(const T in[3]) { return attsim::Vec3<T>(in[0], in[1], in[2]); }
 
+// One field between the C struct and SimulatorParams: a value, a 0/1 switch, or a vector.
+template <typename T> void from_c(T& out, const T& in) { out = in; }
+inline void from_c(bool& out, int in) { out = in != 0; }
+template <typename T, std::size_t N, typename Vec> void from_c(Vec& out, const T (&in)[N]) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out(static_cast<Eigen::Index>(i)) = in[i];
+}
+template <typename T> void to_c(T& out, const T& in) { out = in; }
+inline void to_c(int& out, bool in) { out = in ? 1 : 0; }
+template <typename T, std::size_t N, typename Vec> void to_c(T (&out)[N], const Vec& in) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out[i] = in(static_cast<Eigen::Index>(i));
+}
+
+// The COPY fields of attsim/sim/param_list.h, converted one to one; the SHELL ones are below.
+#define ATTSIM_COPY_IF_COPY(...) __VA_ARGS__
+#define ATTSIM_COPY_IF_SHELL(...)
+#define ATTSIM_DEFAULT_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(to_c(p->name, d.member);)
+#define ATTSIM_FROM_C_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(from_c(p.member, c.name);)
+
 template <typename T> attsim_status params_default(typename Api<T>::Params* p) {
   if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
   const attsim::SimulatorParams<T> d;
-  for (int i = 0; i < 3; ++i) {
-    p->inertia[i] = d.inertia(i);
-    p->magnet_dipole[i] = T(0);
-    p->shell_axis[i] = i == 2 ? T(1) : T(0);
-    p->center_of_pressure[i] = T(0);
-    p->omega_BN_B[i] = d.omega_BN_B(i);
-  }
-  p->orbit_radius = d.orbit.radius;
-  p->inclination = d.orbit.inclination;
-  p->arg_latitude0 = d.orbit.arg_latitude0;
-  p->mu = d.orbit.mu;
-  p->field_equatorial = d.field.equatorial;
-  p->field_reference_radius = d.field.reference_radius;
-  p->gravity_gradient_enabled = 1;
-  p->magnet_enabled = 0;
-  p->shell_enabled = 0;
+  ATTSIM_PARAM_LIST(ATTSIM_DEFAULT_FIELD, T)
+  // The shell's (k, axis) form: no induced magnetization, along body z.
   p->shell_k = T(0);
-  p->aero_enabled = 0;
-  p->drag_force = T(0);
-  for (int i = 0; i < 4; ++i) p->q_OB[i] = d.q_OB(i);
-  p->dt = d.dt;
-  p->t0 = d.t0;
+  for (int i = 0; i < 3; ++i) p->shell_axis[i] = i == 2 ? T(1) : T(0);
   return ATTSIM_OK;
 }
 
 template <typename T>
 Status to_params(const typename Api<T>::Params& c, attsim::SimulatorParams<T>& p) {
-  p.inertia = vec3<T>(c.inertia);
-  p.orbit.radius = c.orbit_radius;
-  p.orbit.inclination = c.inclination;
-  p.orbit.arg_latitude0 = c.arg_latitude0;
-  p.orbit.mu = c.mu;
-  p.field.equatorial = c.field_equatorial;
-  p.field.reference_radius = c.field_reference_radius;
-  p.gravity_gradient.enabled = c.gravity_gradient_enabled != 0;
-  p.magnet.enabled = c.magnet_enabled != 0;
-  p.magnet.m_B = vec3<T>(c.magnet_dipole);
-  if (c.shell_enabled != 0) {
+  ATTSIM_PARAM_LIST(ATTSIM_FROM_C_FIELD, T)
+  if (p.shell.enabled) {
     const Status s = attsim::make_shell<T>(c.shell_k, vec3<T>(c.shell_axis), p.shell);
     if (s != Status::ok) return s;
   }
-  p.aero.enabled = c.aero_enabled != 0;
-  p.aero.force = c.drag_force;
-  p.aero.r_cp_B = vec3<T>(c.center_of_pressure);
-  p.q_OB = attsim::Vec4<T>(c.q_OB[0], c.q_OB[1], c.q_OB[2], c.q_OB[3]);
-  p.omega_BN_B = vec3<T>(c.omega_BN_B);
-  p.dt = c.dt;
-  p.t0 = c.t0;
   return Status::ok;
 }
+
+#undef ATTSIM_FROM_C_FIELD
+#undef ATTSIM_DEFAULT_FIELD
+#undef ATTSIM_COPY_IF_SHELL
+#undef ATTSIM_COPY_IF_COPY
 
 template <typename T> attsim_status init(typename Api<T>::Storage* storage, const typename Api<T>::Params* c) {
   if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;

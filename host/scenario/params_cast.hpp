@@ -7,7 +7,9 @@
 #pragma once
 
 #include <limits>
+#include <type_traits>
 
+#include "attsim/sim/param_list.h"
 #include "attsim/sim/simulator_params.hpp"
 
 namespace attsim::host {
@@ -22,28 +24,34 @@ template <typename To, typename From> To scalar_cast(From x) noexcept {
   return static_cast<To>(x);
 }
 
-/// p with every number converted to To.
+/// A vector or matrix with each entry converted.
+template <typename ToM, typename FromM> ToM matrix_cast(const FromM& m) {
+  return m.unaryExpr(&scalar_cast<typename ToM::Scalar, typename FromM::Scalar>);
+}
+
+/// p with every number converted to To: the COPY members of attsim/sim/param_list.h, then the shell's
+/// tensor (the C struct's SHELL fields are its (k, axis) form).
 template <typename To, typename From> SimulatorParams<To> params_cast(const SimulatorParams<From>& p) {
   SimulatorParams<To> q;
-  q.inertia = p.inertia.unaryExpr(&scalar_cast<To, From>);
-  q.orbit.radius = scalar_cast<To>(p.orbit.radius);
-  q.orbit.inclination = scalar_cast<To>(p.orbit.inclination);
-  q.orbit.arg_latitude0 = scalar_cast<To>(p.orbit.arg_latitude0);
-  q.orbit.mu = scalar_cast<To>(p.orbit.mu);
-  q.field.equatorial = scalar_cast<To>(p.field.equatorial);
-  q.field.reference_radius = scalar_cast<To>(p.field.reference_radius);
-  q.gravity_gradient.enabled = p.gravity_gradient.enabled;
-  q.magnet.enabled = p.magnet.enabled;
-  q.magnet.m_B = p.magnet.m_B.unaryExpr(&scalar_cast<To, From>);
-  q.shell.enabled = p.shell.enabled;
-  q.shell.K = p.shell.K.unaryExpr(&scalar_cast<To, From>);
-  q.aero.enabled = p.aero.enabled;
-  q.aero.force = scalar_cast<To>(p.aero.force);
-  q.aero.r_cp_B = p.aero.r_cp_B.unaryExpr(&scalar_cast<To, From>);
-  q.q_OB = p.q_OB.unaryExpr(&scalar_cast<To, From>);
-  q.omega_BN_B = p.omega_BN_B.unaryExpr(&scalar_cast<To, From>);
-  q.dt = scalar_cast<To>(p.dt);
-  q.t0 = scalar_cast<To>(p.t0);
+  // One member: a switch as it is, a value or each entry of a vector rounded once.
+  const auto cast_member = [](auto& to, const auto& from) {
+    using M = std::decay_t<decltype(to)>;
+    if constexpr (std::is_same_v<M, bool>) {
+      to = from;
+    } else if constexpr (std::is_floating_point_v<M>) {
+      to = scalar_cast<To>(from);
+    } else {
+      to = matrix_cast<M>(from);
+    }
+  };
+#define ATTSIM_CAST_IF_COPY(member) cast_member(q.member, p.member);
+#define ATTSIM_CAST_IF_SHELL(member)
+#define ATTSIM_CAST_FIELD(type, name, dim, via, member, key, doc) ATTSIM_CAST_IF_##via(member)
+  ATTSIM_PARAM_LIST(ATTSIM_CAST_FIELD, To)
+#undef ATTSIM_CAST_FIELD
+#undef ATTSIM_CAST_IF_SHELL
+#undef ATTSIM_CAST_IF_COPY
+  q.shell.K = matrix_cast<Mat3<To>>(p.shell.K);
   return q;
 }
 

@@ -14,6 +14,8 @@
 #include <map>
 #include <new>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include <toml++/toml.h>
@@ -22,6 +24,7 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
+#include "attsim/sim/param_list.h"
 #include "scenario/params_cast.hpp"
 #include "status_message.hpp"
 
@@ -250,30 +253,42 @@ class TableReader {
 
 Vec3<double> vec3(const std::array<double, 3>& a) { return Vec3<double>(a[0], a[1], a[2]); }
 
-/// The key most likely responsible for a non-finite derived parameter.
-std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioForm& f) {
-  if (!all_finite(p.inertia)) return "satellite.inertia";
-  if (!is_finite(p.orbit.radius)) return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
-  if (!is_finite(p.orbit.inclination)) return "orbit.inclination_deg";
-  if (!is_finite(p.orbit.arg_latitude0)) return "orbit.arg_latitude_deg";
-  if (!is_finite(p.orbit.mu)) return "orbit.mu";
-  if (!is_finite(p.field.equatorial)) return "field.equatorial_T";
-  if (!is_finite(p.field.reference_radius)) return "field.reference_radius";
-  const double ratio = p.field.reference_radius / p.orbit.radius;
-  if (!std::isfinite(p.field.equatorial * ratio * ratio * ratio)) return "field.reference_radius";
-  if (!all_finite(p.magnet.m_B)) return "torques.magnet.dipole";
-  if (!all_finite(p.shell.K)) {
+/// The key a file used for the parameter whose key is `key` in attsim/sim/param_list.h (the first of
+/// its alternative forms there); "run" for a parameter no file sets.
+std::string key_as_written(std::string_view key, const ScenarioForm& f) {
+  if (key.empty()) return "run";
+  if (key == "orbit.radius") return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
+  if (key == "initial.quaternion") return f.attitude == AttitudeForm::angles_deg ? "initial.angles_deg" : "initial.quaternion";
+  if (key == "initial.rate_abs") return f.rate == RateForm::relative ? "initial.rate_rel" : "initial.rate_abs";
+  if (key == "torques.shell.k") {
     switch (f.shell) {
-      case ShellForm::k_axis: return "torques.shell.k";
+      case ShellForm::k_axis: break;
       case ShellForm::permeability_volume_axis: return "torques.shell.volume";
       case ShellForm::susceptibility: return "torques.shell.susceptibility";
     }
   }
-  if (!is_finite(p.aero.force)) return "torques.aero.force";
-  if (!all_finite(p.aero.r_cp_B)) return "torques.aero.center_of_pressure";
-  if (!all_finite(p.q_OB)) return f.attitude == AttitudeForm::angles_deg ? "initial.angles_deg" : "initial.quaternion";
-  if (!all_finite(p.omega_BN_B)) return f.rate == RateForm::relative ? "initial.rate_rel" : "initial.rate_abs";
-  if (!is_finite(p.dt)) return "run.step";
+  return std::string(key);
+}
+
+/// The key most likely responsible for a non-finite derived parameter: the first non-finite member in
+/// the order of attsim/sim/param_list.h, then the field's scale B_e (R_ref/R)³.
+std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioForm& f) {
+  const auto finite = [](const auto& m) {
+    using M = std::decay_t<decltype(m)>;
+    if constexpr (std::is_same_v<M, bool>) {
+      return true;
+    } else if constexpr (std::is_floating_point_v<M>) {
+      return is_finite(m);
+    } else {
+      return all_finite(m);
+    }
+  };
+#define ATTSIM_LOCATE_FIELD(type, name, dim, via, member, key, doc) \
+  if (!finite(p.member)) return key_as_written(key, f);
+  ATTSIM_PARAM_LIST(ATTSIM_LOCATE_FIELD, double)
+#undef ATTSIM_LOCATE_FIELD
+  if (!is_finite(DipoleField<double>(p.field, p.orbit.radius, p.orbit.inclination).magnitude_scale()))
+    return "field.reference_radius";
   return "run";
 }
 

@@ -25,8 +25,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "attsim/attsim.h"
+#include "attsim/sim/param_list.h"
 #include "fuzz/c_api_traits.hpp"
 #include "fuzz/fuzz_input.hpp"
 
@@ -56,28 +58,40 @@ template <typename T> bool finite_n(const T* v, int n) {
   return true;
 }
 
-/// The parameter struct's scalars and flags, addressable by index.
+/// The parameter struct's scalars and flags, addressable by index: every scalar of
+/// attsim/sim/param_list.h in list order, then the rate about the orbit normal and the step once more
+/// (they matter most); the switches in list order after them. make_c_api_seeds.py names these indices.
 template <typename Api> struct Fields {
   using T = typename Api::T;
-  static constexpr int scalars = 31;  //!< scalar fields
-  static constexpr int flags = 4;     //!< enable flags
-  T* scalar[scalars];                 //!< pointers into the struct
-  int* flag[flags];                   //!< pointers into the struct
+  using P = typename Api::Params;
+#define ATTSIM_FUZZ_COUNT_SCALARS(type, name, dim, via, member, key, doc) \
+  +(std::is_same_v<type, int> ? 0 : int(sizeof(P::name) / sizeof(type)))
+#define ATTSIM_FUZZ_COUNT_FLAGS(type, name, dim, via, member, key, doc) +(std::is_same_v<type, int> ? 1 : 0)
+  static constexpr int scalars = 2 ATTSIM_PARAM_LIST(ATTSIM_FUZZ_COUNT_SCALARS, T);  //!< scalar entries
+  static constexpr int flags = 0 ATTSIM_PARAM_LIST(ATTSIM_FUZZ_COUNT_FLAGS, T);      //!< enable flags
+#undef ATTSIM_FUZZ_COUNT_FLAGS
+#undef ATTSIM_FUZZ_COUNT_SCALARS
+  T* scalar[static_cast<std::size_t>(scalars)];  //!< pointers into the struct
+  int* flag[static_cast<std::size_t>(flags)];    //!< pointers into the struct
 
-  explicit Fields(typename Api::Params& p) {
-    T* s[] = {&p.inertia[0],     &p.inertia[1],        &p.inertia[2],        &p.orbit_radius,
-              &p.inclination,    &p.arg_latitude0,     &p.mu,                &p.field_equatorial,
-              &p.field_reference_radius, &p.magnet_dipole[0], &p.magnet_dipole[1], &p.magnet_dipole[2],
-              &p.shell_k,        &p.shell_axis[0],     &p.shell_axis[1],     &p.shell_axis[2],
-              &p.drag_force,     &p.center_of_pressure[0], &p.center_of_pressure[1], &p.center_of_pressure[2],
-              &p.q_OB[0],        &p.q_OB[1],           &p.q_OB[2],           &p.q_OB[3],
-              &p.omega_BN_B[0],  &p.omega_BN_B[1],     &p.omega_BN_B[2],     &p.dt,
-              &p.t0,             &p.omega_BN_B[1],     &p.dt};  // rate and step twice: they matter most
-    static_assert(sizeof(s) / sizeof(s[0]) == scalars, "field table size");
-    for (int i = 0; i < scalars; ++i) scalar[i] = s[i];
-    int* f[] = {&p.gravity_gradient_enabled, &p.magnet_enabled, &p.shell_enabled, &p.aero_enabled};
-    for (int i = 0; i < flags; ++i) flag[i] = f[i];
+  explicit Fields(P& p) {
+#define ATTSIM_FUZZ_FIELD(type, name, dim, via, member, key, doc) add(p.name);
+    ATTSIM_PARAM_LIST(ATTSIM_FUZZ_FIELD, T)
+#undef ATTSIM_FUZZ_FIELD
+    add(p.omega_BN_B[1]);
+    add(p.dt);
+    if (ns_ != scalars || nf_ != flags) std::abort();
   }
+
+ private:
+  void add(T& v) { scalar[ns_++] = &v; }
+  template <std::size_t N> void add(T (&v)[N]) {
+    for (T& x : v) add(x);
+  }
+  void add(int& v) { flag[nf_++] = &v; }
+
+  int ns_ = 0;  //!< scalars added
+  int nf_ = 0;  //!< flags added
 };
 
 /// Applies one edit read from `in` to p.

@@ -6,7 +6,9 @@ import struct
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus", "c_api")
 
-# Field indices of c_api_fuzzer.cpp's table.
+# Field indices of c_api_fuzzer.cpp's table: the scalars of firmware/include/attsim/sim/param_list.h in
+# list order, two repeats, then the switches. A parameter added to the list shifts the indices after it:
+# update these and rerun this script.
 INERTIA, RADIUS, INCL, MU, FIELD_EQ, REF_RADIUS = 0, 3, 4, 6, 7, 8
 MAGNET, SHELL_K, SHELL_AXIS, DRAG, COP, Q, W, DT, T0 = 9, 12, 13, 16, 17, 20, 24, 27, 28
 GG_FLAG, MAGNET_FLAG, SHELL_FLAG, AERO_FLAG = 31, 32, 33, 34

@@ -20,6 +20,7 @@
 
 #include "attsim/sim/simulator.hpp"
 #include "scenario/params_cast.hpp"
+#include "scenario/params_equal.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/scenario_writer.hpp"
 
@@ -72,15 +73,7 @@ std::string describe(const Scenario& s) { return attsim::host::scenario_to_toml(
 
 /// Same parameters (== on every number: the writer promises an exact round trip) and run settings.
 bool same(const Scenario& a, const Scenario& b) {
-  const attsim::SimulatorParams<double>& p = a.params;
-  const attsim::SimulatorParams<double>& q = b.params;
-  return p.inertia == q.inertia && p.orbit.radius == q.orbit.radius && p.orbit.inclination == q.orbit.inclination &&
-         p.orbit.arg_latitude0 == q.orbit.arg_latitude0 && p.orbit.mu == q.orbit.mu &&
-         p.field.equatorial == q.field.equatorial && p.field.reference_radius == q.field.reference_radius &&
-         p.gravity_gradient.enabled == q.gravity_gradient.enabled && p.magnet.enabled == q.magnet.enabled &&
-         p.magnet.m_B == q.magnet.m_B && p.shell.enabled == q.shell.enabled && p.shell.K == q.shell.K &&
-         p.aero.enabled == q.aero.enabled && p.aero.force == q.aero.force && p.aero.r_cp_B == q.aero.r_cp_B &&
-         p.q_OB == q.q_OB && p.omega_BN_B == q.omega_BN_B && p.dt == q.dt && p.t0 == q.t0 &&
+  return attsim::host::params_equal(a.params, b.params) &&
          a.run.duration == b.run.duration && a.run.output_every == b.run.output_every && a.run.scalar == b.run.scalar;
 }
 

@@ -19,6 +19,7 @@
 #include <stdint.h>
 
 #include "attsim/core/status_list.h"
+#include "attsim/sim/param_list.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -38,30 +39,15 @@ typedef enum attsim_status {
 /* Lower-case name of a status ("non_positive_inertia"); "unknown" for any other value. */
 const char* attsim_status_name(attsim_status s);
 
+/* One field of the parameter struct. */
+#define ATTSIM_PARAM_FIELD_(type, name, dim, via, member, key, doc) type name dim;
+
 /* Declares the parameter, storage and telemetry types and the functions of one scalar type.
    NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression. */
 #define ATTSIM_DECLARE_C_API(S, T, STORAGE_WORDS)                                                      \
+  /* The parameters, one field per line of attsim/sim/param_list.h (units and meaning there). */      \
   typedef struct attsim_params_##S {                                                                  \
-    T inertia[3];               /* [kg m^2] principal moments A, B, C */                              \
-    T orbit_radius;             /* [m] circular orbit radius */                                       \
-    T inclination;              /* [rad] */                                                           \
-    T arg_latitude0;            /* [rad] argument of latitude at t0 */                                \
-    T mu;                       /* [m^3/s^2] gravitational parameter */                               \
-    T field_equatorial;         /* [T] dipole equatorial surface field B_e */                         \
-    T field_reference_radius;   /* [m] dipole reference radius */                                     \
-    int gravity_gradient_enabled; /* 0 or 1 */                                                        \
-    int magnet_enabled;         /* 0 or 1 */                                                          \
-    T magnet_dipole[3];         /* [A m^2] permanent dipole, body axes */                             \
-    int shell_enabled;          /* 0 or 1: induced magnetization k (B.e) e along shell_axis */       \
-    T shell_k;                  /* [A m^2 / T] */                                                     \
-    T shell_axis[3];            /* [-] any non-zero length */                                         \
-    int aero_enabled;           /* 0 or 1 */                                                          \
-    T drag_force;               /* [N] Q >= 0 */                                                      \
-    T center_of_pressure[3];    /* [m] body axes */                                                   \
-    T q_OB[4];                  /* [-] initial attitude (w, x, y, z); normalised by init */           \
-    T omega_BN_B[3];            /* [rad/s] initial absolute rate, body axes */                        \
-    T dt;                       /* [s] step */                                                        \
-    T t0;                       /* [s] initial time */                                                \
+    ATTSIM_PARAM_LIST(ATTSIM_PARAM_FIELD_, T)                                                         \
   } attsim_params_##S;                                                                                \
   /* Opaque simulator storage; declare it anywhere (static, stack, struct member). */                \
   typedef struct attsim_sim_##S {                                                                     \
@@ -95,6 +81,7 @@ ATTSIM_DECLARE_C_API(f, float, 48)
 ATTSIM_DECLARE_C_API(d, double, 80)
 
 #undef ATTSIM_DECLARE_C_API
+#undef ATTSIM_PARAM_FIELD_
 /* NOLINTEND(bugprone-macro-parentheses) */
 
 #ifdef __cplusplus

@@ -12,6 +12,8 @@
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
 #include "default_satellite.hpp"
+#include "attsim/sim/param_list.h"
+#include "scenario/params_equal.hpp"
 #include "scenario/scenario_loader.hpp"
 #include "scenario/scenario_writer.hpp"
 #include "support/random_attitude.hpp"
@@ -25,15 +27,9 @@ using attsim::host::scenario_to_toml;
 
 namespace {
 
-/// Exact equality of every parameter (bitwise for the numbers: -0.0 and 0.0 aside, which compare equal).
+/// Exact equality of every parameter (-0.0 and 0.0 aside, which compare equal).
 bool same_params(const SimulatorParams<double>& a, const SimulatorParams<double>& b) {
-  return a.inertia == b.inertia && a.orbit.radius == b.orbit.radius && a.orbit.inclination == b.orbit.inclination &&
-         a.orbit.arg_latitude0 == b.orbit.arg_latitude0 && a.orbit.mu == b.orbit.mu &&
-         a.field.equatorial == b.field.equatorial && a.field.reference_radius == b.field.reference_radius &&
-         a.gravity_gradient.enabled == b.gravity_gradient.enabled && a.magnet.enabled == b.magnet.enabled &&
-         a.magnet.m_B == b.magnet.m_B && a.shell.enabled == b.shell.enabled && a.shell.K == b.shell.K &&
-         a.aero.enabled == b.aero.enabled && a.aero.force == b.aero.force && a.aero.r_cp_B == b.aero.r_cp_B &&
-         a.q_OB == b.q_OB && a.omega_BN_B == b.omega_BN_B && a.dt == b.dt && a.t0 == b.t0;
+  return attsim::host::params_equal(a, b);
 }
 
 std::string default_text() { return scenario_to_toml(attsim::host::default_scenario()); }
@@ -165,6 +161,45 @@ TEST(ScenarioLoader, IntegersAreAcceptedWhereNumbersBelong) {
   const LoadResult r = load(with_line("altitude = ", "altitude = 500000"));
   CHECK_TEXT(r.ok(), r.error.c_str());
   DOUBLES_EQUAL(6878137.0, r.scenario->params.orbit.radius, 0.0);
+}
+
+// Every parameter of attsim/sim/param_list.h that a file sets is written by the writer and read by the
+// loader: in a printed scenario whose alternatives are the list's forms (radius, quaternion, absolute
+// rate, shell k + axis) and whose torques are all written (off, so each `enabled` line is there too),
+// the key's line exists, and a NaN in its place is rejected naming that key. A parameter added to the
+// list but not to the loader or the writer fails here.
+TEST(ScenarioLoader, EveryKeyOfTheParameterListIsWrittenAndReadBack) {
+  attsim::host::Scenario sc = attsim::host::default_scenario();
+  sc.form.orbit_by_altitude = false;
+  sc.form.orbit_value = sc.params.orbit.radius;
+  sc.form.attitude = attsim::host::AttitudeForm::quaternion;
+  sc.form.rate = attsim::host::RateForm::absolute;
+  sc.form.rate_value = {sc.params.omega_BN_B(0), sc.params.omega_BN_B(1), sc.params.omega_BN_B(2)};
+  sc.params.magnet.enabled = sc.params.shell.enabled = sc.params.aero.enabled = false;
+  const std::string text = scenario_to_toml(sc);
+  CHECK_TEXT(load(text).ok(), load(text).error.c_str());
+#define KEY_OF(type, name, dim, via, member, key, doc) key,
+  const char* const keys[] = {ATTSIM_PARAM_LIST(KEY_OF, double)};
+#undef KEY_OF
+  int checked = 0;
+  for (const std::string key : keys) {
+    if (key.empty()) continue;  // not a scenario key (t0)
+    const std::size_t dot = key.rfind('.');
+    const std::string table = "[" + key.substr(0, dot) + "]", leaf = key.substr(dot + 1) + " = ";
+    std::size_t at = text.find("\n" + table);
+    CHECK_TEXT(at != std::string::npos, key.c_str());
+    const std::size_t section_end = text.find("\n[", at + 1);
+    at = text.find("\n" + leaf, at);
+    CHECK_TEXT(at != std::string::npos && at < section_end, (key + ": no line in the printed scenario").c_str());
+    std::size_t end = text.find('\n', at + 1);
+    const std::size_t comment = text.find(" #", at + 1);
+    if (comment < end) end = comment;
+    const LoadResult r = load(text.substr(0, at + 1) + leaf + "nan" + text.substr(end));
+    CHECK_TEXT(!r.ok(), (key + ": NaN accepted").c_str());
+    STRCMP_EQUAL(key.c_str(), r.key.c_str());
+    ++checked;
+  }
+  CHECK(checked >= 19);
 }
 
 TEST(ScenarioLoader, EveryBadFileIsRejectedNamingItsKeyAndPosition) {
