@@ -1,11 +1,16 @@
 // c_api.cpp — the extern "C" API of attsim/attsim.h over attsim::Simulator<T>.
 //
-// The opaque storage holds a Slot: a magic word written by a successful init (so a zeroed or
-// never-initialised struct is reported as not_initialised) and the simulator itself, constructed in
-// place. Nothing here allocates.
+// The opaque storage holds a Slot: a header written last by a successful init, then the simulator
+// itself, constructed in place. The header is a magic word per scalar (so zeroed storage, garbage, or
+// the other scalar's storage is reported as not_initialised) and the storage's own address folded to
+// 32 bits (so a byte copy of an initialised storage elsewhere is not taken for a simulator). It is read
+// with memcpy, as bytes of the caller's storage, before anything is accessed as a Slot. Nothing here
+// allocates.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "attsim/attsim.h"
 #include "attsim/sim/simulator.hpp"
@@ -14,12 +19,22 @@ namespace {
 
 using attsim::Status;
 
-constexpr std::uint32_t kMagic = 0x41545453u;  // "ATTS"
-
+// The header comes first: ready() reads it from the first bytes of the storage.
 template <typename T> struct Slot {
-  std::uint32_t magic;
+  std::uint32_t magic;   //!< kMagic<T> once initialised
+  std::uint32_t where;   //!< address_tag of the storage it was initialised in
   attsim::Simulator<T> sim;
 };
+
+// "ATSF" / "ATSD" in memory order on a little-endian target.
+template <typename T> constexpr std::uint32_t kMagic = std::is_same<T, float>::value ? 0x46535441u : 0x44535441u;
+
+// The storage's address folded to 32 bits.
+std::uint32_t address_tag(const void* storage) {
+  const auto a = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(storage));
+  return static_cast<std::uint32_t>(a ^ (a >> 32));
+}
+
 
 template <typename T> struct Api;  // maps a scalar to its C types
 template <> struct Api<float> {
@@ -39,12 +54,6 @@ static_assert(alignof(Slot<float>) <= alignof(attsim_sim_f), "attsim_sim_f stora
 static_assert(alignof(Slot<double>) <= alignof(attsim_sim_d), "attsim_sim_d storage under-aligned");
 
 attsim_status to_c(Status s) { return static_cast<attsim_status>(s); }
-
-template <typename T> Slot<T>* slot(typename Api<T>::Storage* s) { return reinterpret_cast<Slot<T>*>(&s->opaque); }
-template <typename T> const Slot<T>* slot(const typename Api<T>::Storage* s) {
-  return reinterpret_cast<const Slot<T>*>(&s->opaque);
-}
-
 
 template <typename T> void copy3(const attsim::Vec3<T>& v, T out[3]) {
   for (int i = 0; i < 3; ++i) out[i] = v(i);
@@ -105,28 +114,31 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   if (s != Status::ok) return to_c(s);
   Slot<T>* out = new (&storage->opaque) Slot<T>{};
   out->sim.init(p);  // cannot fail: p is valid
-  out->magic = kMagic;
+  out->where = address_tag(storage);
+  out->magic = kMagic<T>;
   return ATTSIM_OK;
 }
 
 // The initialised simulator in storage, or null with `status` set.
-template <typename Storage, typename SlotT> SlotT* ready(Storage* storage, attsim_status& status) {
+template <typename T, typename Storage> auto ready(Storage* storage, attsim_status& status) {
+  using SlotT = std::conditional_t<std::is_const<Storage>::value, const Slot<T>, Slot<T>>;
   if (storage == nullptr) {
     status = ATTSIM_NULL_ARGUMENT;
-    return nullptr;
+    return static_cast<SlotT*>(nullptr);
   }
-  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
-  if (s->magic != kMagic) {
+  std::uint32_t header[2];
+  std::memcpy(header, static_cast<const void*>(storage), sizeof header);
+  if (header[0] != kMagic<T> || header[1] != address_tag(storage)) {
     status = ATTSIM_NOT_INITIALISED;
-    return nullptr;
+    return static_cast<SlotT*>(nullptr);
   }
   status = ATTSIM_OK;
-  return s;
+  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
 }
 
 template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
   attsim_status st;
-  Slot<T>* s = ready<typename Api<T>::Storage, Slot<T>>(storage, st);
+  Slot<T>* s = ready<T>(storage, st);
   return s == nullptr ? st : to_c(s->sim.step(n));
 }
 
@@ -134,7 +146,7 @@ template <typename T> attsim_status step(typename Api<T>::Storage* storage, std:
 template <typename T, typename Out, typename F>
 attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
   attsim_status st;
-  const Slot<T>* s = ready<const typename Api<T>::Storage, const Slot<T>>(storage, st);
+  const Slot<T>* s = ready<T>(storage, st);
   if (s == nullptr) return st;
   if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
   return f(s->sim);

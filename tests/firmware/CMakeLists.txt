@@ -37,3 +37,4 @@ target_compile_options(firmware_c_api_layout_check PRIVATE -std=c99 -Wall -Wextr
 add_test(NAME firmware_c_api_layout_check COMMAND firmware_c_api_layout_check)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+attsim_add_test(firmware_c_api_storage_test c_api/storage_test.cpp)

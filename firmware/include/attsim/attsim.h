@@ -12,6 +12,20 @@
  *   if (attsim_init_d(&sim, &p) != ATTSIM_OK) { ... }
  *   attsim_step_d(&sim, 600);
  *   attsim_get_quaternion_d(&sim, q);
+ *
+ * Storage: pass an attsim_sim_f / attsim_sim_d that is zeroed (static storage is; memset a local or a
+ * struct member) or that a successful attsim_init_* initialised at this address. Zeroed storage is
+ * reported ATTSIM_NOT_INITIALISED by every call but init, and so is a byte copy of an initialised
+ * storage placed elsewhere (initialise each simulator itself); bytes saved from a storage and written
+ * back into that same storage are the simulator they were (a checkpoint: the simulator holds values
+ * only, no pointers). Storage holding arbitrary
+ * bytes (an uninitialised local) is outside this contract: it is reported not initialised except
+ * with a negligible chance that cannot be ruled out. A rejected attsim_init_* leaves the storage as
+ * it was: a simulator initialised before keeps its state and its old parameters, so check the status.
+ *
+ * Threads: one simulator, one caller at a time (no two calls on the same storage may overlap).
+ * Different simulators share nothing and may be used from different threads at once, as may
+ * attsim_params_default_* and attsim_status_name; no function keeps global state.
  */
 #ifndef ATTSIM_ATTSIM_H
 #define ATTSIM_ATTSIM_H
