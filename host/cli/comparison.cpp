@@ -28,7 +28,8 @@ double relative_drift(const std::vector<double>& e) {
 std::vector<reference::Real> report_times(const host::Scenario& s) {
   const std::uint64_t n = host::total_steps(s) / host::steps_per_output(s);
   std::vector<reference::Real> t(n + 1);
-  for (std::uint64_t k = 0; k <= n; ++k) t[k] = static_cast<reference::Real>(k) * reference::Real(s.run.output_every);
+  for (std::uint64_t k = 0; k <= n; ++k)
+    t[k] = reference::Real(s.params.t0) + static_cast<reference::Real>(k) * reference::Real(s.run.output_every);
   return t;
 }
 

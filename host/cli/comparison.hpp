@@ -47,7 +47,7 @@ struct ReferenceCheck {
   std::vector<double> self_check_angle_series;  //!< [rad] per report
 };
 
-/// The report times [s] of a scenario: k · output_every.
+/// The report times [s] of a scenario: t0 + k · output_every (absolute, as the simulator's clock).
 std::vector<reference::Real> report_times(const host::Scenario& s);
 
 /// Runs the reference at options.tolerance and options.tolerance / 100; `check` gets the comparison of

@@ -2,7 +2,7 @@
 //
 // The run is the on-board code exactly: Simulator<T> with the scenario's parameters rounded once to T
 // (params_cast), stepped in blocks of steps_per_output(s) steps. The sink sees the simulator at report
-// k = 0, 1, …, n (time k · output_every; the simulator's own clock is t0 + ticks·dt in T).
+// k = 0, 1, …, n (time t0 + k · output_every; the simulator's own clock is t0 + ticks·dt in T).
 #pragma once
 
 #include <cstdint>

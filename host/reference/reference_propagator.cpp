@@ -47,20 +47,21 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
   run.energy_defined = model.jacobi_defined();
   run.samples.reserve(times.size());
   StateR s = model.initial_state(p);
+  const Real t0 = Real(p.t0);  // the initial state is the state at t0; the field runs on absolute time
   std::size_t k = 0;
-  // Times at t = 0 are observed from the initial state directly (integrate_times starts there too).
-  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  // Times at t0 are observed from the initial state directly (integrate_times starts there too).
+  for (; k < times.size() && times[k] <= t0; ++k) run.samples.push_back(sample_of(model, s, times[k]));
   if (k < times.size()) {
     std::vector<Real> t_obs;
     t_obs.reserve(times.size() - k + 1);
-    t_obs.push_back(Real(0));
+    t_obs.push_back(t0);
     t_obs.insert(t_obs.end(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
     CountingSystem sys{&model, &run.evaluations};
     Controlled stepper{ErrorChecker(options.tolerance, options.tolerance)};
     bool first = true;
     run.steps = odeint::integrate_times(stepper, sys, s, t_obs.begin(), t_obs.end(), options.initial_step,
                                         [&](const StateR& x, Real t) {
-                                          if (first) {  // the t = 0 entry added above
+                                          if (first) {  // the t0 entry added above
                                             first = false;
                                             return;
                                           }

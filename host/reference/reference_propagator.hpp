@@ -41,8 +41,8 @@ struct ReferenceRun {
   double wall_time_s = 0;                //!< [s] wall-clock time of the integration
 };
 
-/// Integrates the reference model of p from t = 0 (p.t0 is ignored) and samples it at `times`
-/// (ascending, >= 0, [s]).
+/// Integrates the reference model of p from its initial state at t = p.t0 and samples it at `times`
+/// (absolute, ascending, >= p.t0, [s]); the field's argument of latitude is u0 + ω0 t at absolute t.
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
 

@@ -53,8 +53,7 @@ double reference_difference(const Scenario& a, const Scenario& b) {
 }
 
 /// Firmware double against the reference (whose self-check must be far below the bound).
-FirmwareErrors agreement(const std::string& name) {
-  const Scenario s = load(name);
+FirmwareErrors agreement(const Scenario& s, const std::string& name) {
   CHECK(reference_difference(s, torque_free(s)) > 0.1);
   attsim::cli::ReferenceCheck check;
   reference::ReferenceOptions o;
@@ -72,6 +71,8 @@ FirmwareErrors agreement(const std::string& name) {
   return e;
 }
 
+FirmwareErrors agreement(const std::string& name) { return agreement(load(name), name); }
+
 }  // namespace
 
 TEST_GROUP(FirmwareAgreesWithReference){};
@@ -85,6 +86,37 @@ TEST(FirmwareAgreesWithReference, InducedMagnetizationAloneOnAnInclinedOrbit) { 
 TEST(FirmwareAgreesWithReference, DragAlone) { agreement("aero.toml"); }
 
 TEST(FirmwareAgreesWithReference, AllTorquesOnAnInclinedOrbit) { agreement("all_inclined.toml"); }
+
+/// Max attitude angle between two reference runs, report by report (each at its own report times).
+double reference_difference_by_report(const Scenario& a, const Scenario& b) {
+  const reference::ReferenceRun ra = reference::propagate_reference(a.params, attsim::cli::report_times(a));
+  const reference::ReferenceRun rb = reference::propagate_reference(b.params, attsim::cli::report_times(b));
+  double worst = 0;
+  for (std::size_t k = 0; k < ra.samples.size() && k < rb.samples.size(); ++k)
+    worst = std::fmax(worst, double(attsim::cli::attitude_error_angle(ra.samples[k].C_OB, rb.samples[k].C_OB)));
+  return worst;
+}
+
+// arg_latitude0 is u at t = 0 and both clocks are absolute (t = t0 + k dt). Started at t0 = 1500 s, the
+// inclined orbit's field is about a quarter orbit further on than at t0 = 0, which moves the attitude
+// by far more than the bound, so an implementation that ignored t0 (or took u0 at t0) would fail the
+// agreement; the reference's own reading is checked too: starting at t0 with u0 is the motion that
+// starts at 0 with u0 + ω0 t0 (the field then passes through the same u at the same elapsed time).
+TEST(FirmwareAgreesWithReference, AllTorquesOnAnInclinedOrbitStartedAtANonZeroTime) {
+  const Scenario at_zero = load("all_inclined.toml");
+  Scenario late = at_zero;
+  late.params.t0 = 1500.0;
+  const double phase_effect = reference_difference_by_report(late, at_zero);
+  UT_PRINT(StringFromFormat("measured: t0 = 1500 s against t0 = 0: %.3e rad apart", phase_effect).asCharString());
+  CHECK(phase_effect > 0.1);
+
+  Scenario shifted = late;
+  shifted.params.t0 = 0.0;
+  shifted.params.orbit.arg_latitude0 += late.params.orbit.rate() * late.params.t0;
+  DOUBLES_EQUAL(0.0, reference_difference_by_report(late, shifted), 1e-10);
+
+  agreement(late, "all_inclined.toml at t0 = 1500 s");
+}
 
 TEST(FirmwareAgreesWithReference, AllTorquesOnAnEquatorialOrbitAlsoKeepTheJacobiIntegral) {
   const FirmwareErrors e = agreement("all_equatorial.toml");
