@@ -119,20 +119,20 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   return ATTSIM_OK;
 }
 
+// Whether the storage holds a simulator initialised there with this magic: null_argument,
+// not_initialised or ok. One out-of-line function for every call of both scalars (flash).
+[[gnu::noinline]] attsim_status header_status(const void* storage, std::uint32_t magic) {
+  if (storage == nullptr) return ATTSIM_NULL_ARGUMENT;
+  std::uint32_t header[2];
+  std::memcpy(header, storage, sizeof header);
+  return header[0] == magic && header[1] == address_tag(storage) ? ATTSIM_OK : ATTSIM_NOT_INITIALISED;
+}
+
 // The initialised simulator in storage, or null with `status` set.
 template <typename T, typename Storage> auto ready(Storage* storage, attsim_status& status) {
   using SlotT = std::conditional_t<std::is_const<Storage>::value, const Slot<T>, Slot<T>>;
-  if (storage == nullptr) {
-    status = ATTSIM_NULL_ARGUMENT;
-    return static_cast<SlotT*>(nullptr);
-  }
-  std::uint32_t header[2];
-  std::memcpy(header, static_cast<const void*>(storage), sizeof header);
-  if (header[0] != kMagic<T> || header[1] != address_tag(storage)) {
-    status = ATTSIM_NOT_INITIALISED;
-    return static_cast<SlotT*>(nullptr);
-  }
-  status = ATTSIM_OK;
+  status = header_status(storage, kMagic<T>);
+  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
   return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
 }
 
