@@ -23,12 +23,34 @@ set(ATTSIM_EMBEDDED_FLAGS "${ATTSIM_EMBEDDED_FLAGS}" PARENT_SCOPE)
 set(ATTSIM_FIRMWARE_DEFINITIONS EIGEN_NO_MALLOC EIGEN_NO_IO EIGEN_MPL2_ONLY)
 set(ATTSIM_FIRMWARE_DEFINITIONS "${ATTSIM_FIRMWARE_DEFINITIONS}" PARENT_SCOPE)
 
-add_library(attsim_firmware STATIC src/c_api.cpp src/status.cpp)
+# The IGRF-14 coefficients (data/igrf14coeffs.txt, data/README.md) become a header of constant tables at
+# build time; the generator refuses a file whose SHA-256 is not this one.
+set(ATTSIM_IGRF_SHA256 8f8d88403028fc4ee92c4f38d97b46e0a87e2cfc496045b43c9e26c1d6b0903c)
+find_program(ATTSIM_FIRMWARE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ATTSIM_FIRMWARE_PYTHON3)
+  find_program(ATTSIM_FIRMWARE_PYTHON3 python3 REQUIRED)
+endif()
+set(ATTSIM_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(ATTSIM_IGRF_DATA_FILE ${CMAKE_CURRENT_SOURCE_DIR}/data/igrf14coeffs.txt)
+set(ATTSIM_IGRF_DATA_FILE ${ATTSIM_IGRF_DATA_FILE} PARENT_SCOPE)
+set(igrf_header ${ATTSIM_GENERATED_INCLUDE_DIR}/attsim/field/igrf14_coefficients.hpp)
+add_custom_command(
+  OUTPUT ${igrf_header}
+  COMMAND ${ATTSIM_FIRMWARE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tools/igrf_header.py
+          --input ${ATTSIM_IGRF_DATA_FILE} --sha256 ${ATTSIM_IGRF_SHA256} --output ${igrf_header}
+  DEPENDS ${ATTSIM_IGRF_DATA_FILE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/igrf_header.py
+  COMMENT "IGRF-14 coefficient header from data/igrf14coeffs.txt (SHA-256 checked)"
+  VERBATIM)
+add_custom_target(attsim_igrf_header DEPENDS ${igrf_header})
+
+add_library(attsim_firmware STATIC src/c_api.cpp src/status.cpp ${igrf_header})
 add_library(attsim::firmware ALIAS attsim_firmware)
+add_dependencies(attsim_firmware attsim_igrf_header)
 set_target_properties(attsim_firmware PROPERTIES EXPORT_NAME firmware OUTPUT_NAME attsim)
 target_compile_features(attsim_firmware PUBLIC cxx_std_17)
 target_include_directories(attsim_firmware PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${ATTSIM_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(attsim_firmware PUBLIC Eigen3::Eigen m)  # libm: sqrt, sin, cos, atan2
 target_compile_definitions(attsim_firmware PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
@@ -39,6 +61,7 @@ install(TARGETS attsim_firmware EXPORT attsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/attsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${igrf_header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/attsim/field)
 install(EXPORT attsimTargets NAMESPACE attsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/attsim)
 configure_package_config_file(attsimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/attsimConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/attsim)

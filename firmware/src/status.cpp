@@ -24,6 +24,7 @@ constexpr const char* kStatusName[] = {
     "simulator_faulted",
     "step_count_too_large",
     "energy_undefined",
+    "epoch_out_of_range",
 };
 static_assert(sizeof(kStatusName) / sizeof(kStatusName[0]) == static_cast<unsigned>(status_count),
               "every Status needs a name");

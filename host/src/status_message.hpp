@@ -34,6 +34,8 @@ constexpr const char* status_message(Status s) noexcept {
       return "the steps requested exceed the per-call limit or the tick counter's range";
     case Status::energy_undefined:
       return "the Jacobi integral is not defined for an inclined orbit with magnetic torques";
+    case Status::epoch_out_of_range:
+      return "the epoch is outside the field model's validity (IGRF-14: 1900.0 to 2030.0)";
   }
   return "unknown status code";
 }

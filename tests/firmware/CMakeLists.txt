@@ -21,6 +21,11 @@ foreach(t IN LISTS firmware_tests)
   attsim_add_test(${name} ${t}.cpp)
 endforeach()
 
+# IGRF: the suite reads the data file itself (firmware/data/igrf14coeffs.txt).
+attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
+target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
+target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The no-heap proof replaces the allocator in its own executable.
 attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
 

@@ -42,6 +42,7 @@ typedef enum attsim_status {
   ATTSIM_SIMULATOR_FAULTED,
   ATTSIM_STEP_COUNT_TOO_LARGE,
   ATTSIM_ENERGY_UNDEFINED,
+  ATTSIM_EPOCH_OUT_OF_RANGE,
   /* Not a status: a negative 32-bit enumerator gives the enum the range of int, so that any int a
      caller passes is a value of the type (attsim_status_name answers "unknown"). */
   ATTSIM_STATUS_INT_RANGE_ = -0x7FFFFFFF - 1

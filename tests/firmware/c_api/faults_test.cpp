@@ -279,7 +279,7 @@ TEST(CApiFaults, EveryMisuseReturnsItsCodeAndChangesNothingDouble) { run_table<C
 // The enum has the range of int (ATTSIM_STATUS_INT_RANGE_), so every int is a value a C caller may pass;
 // the asan preset's UBSan enum check would report any that were not.
 TEST(CApiFaults, StatusNamesOfAnyOtherIntAreUnknown) {
-  STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(ATTSIM_ENERGY_UNDEFINED + 1)));
+  STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(ATTSIM_EPOCH_OUT_OF_RANGE + 1)));
   STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(-1)));
   STRCMP_EQUAL("unknown", attsim_status_name(static_cast<attsim_status>(1000)));
   STRCMP_EQUAL("unknown", attsim_status_name(ATTSIM_STATUS_INT_RANGE_));

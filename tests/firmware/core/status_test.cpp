@@ -24,6 +24,7 @@ TEST(Status, OutOfRangeValuesAreNamedUnknown) {
 
 TEST(Status, CEnumMatchesTheCppEnum) {
   LONGS_EQUAL(static_cast<int>(attsim::Status::energy_undefined), ATTSIM_ENERGY_UNDEFINED);
+  LONGS_EQUAL(static_cast<int>(attsim::Status::epoch_out_of_range), ATTSIM_EPOCH_OUT_OF_RANGE);
   LONGS_EQUAL(static_cast<int>(attsim::Status::non_finite_state), ATTSIM_NON_FINITE_STATE);
   STRCMP_EQUAL("zero_shell_axis", attsim_status_name(ATTSIM_ZERO_SHELL_AXIS));
 }

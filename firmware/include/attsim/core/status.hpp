@@ -25,10 +25,11 @@ enum class Status : int {
   simulator_faulted,             //!< a previous step failed; re-initialise before stepping again
   step_count_too_large,          //!< step(n) with n above the per-call limit or past the last tick
   energy_undefined,              //!< the Jacobi integral does not exist for this configuration
+  epoch_out_of_range,            //!< the field model's epoch is outside its validity (IGRF: 1900–2030)
 };
 
 /// Number of distinct Status values (for tables and tests).
-inline constexpr int status_count = static_cast<int>(Status::energy_undefined) + 1;
+inline constexpr int status_count = static_cast<int>(Status::epoch_out_of_range) + 1;
 
 /// A stable, lower-case identifier for each status, e.g. "non_positive_inertia"; "unknown" otherwise.
 const char* status_name(Status s) noexcept;
