@@ -19,7 +19,7 @@ target_compile_options(attsim_host_cli PRIVATE ${ATTSIM_WARNINGS})
 
 get_property(attsim_cli_verb_libraries GLOBAL PROPERTY ATTSIM_CLI_VERB_LIBRARIES)
 add_executable(attsim main.cpp scenario_command.cpp simulate_command.cpp compare_command.cpp
-               converge_command.cpp)
+               converge_command.cpp field_command.cpp)
 target_link_libraries(attsim PRIVATE attsim_host_cli ${attsim_cli_verb_libraries})
 target_compile_options(attsim PRIVATE ${ATTSIM_WARNINGS})
 set_target_properties(attsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -13,6 +13,7 @@ void add_scenario_command(CLI::App& app);  // scenario_command.cpp
 void add_simulate_command(CLI::App& app);  // simulate_command.cpp
 void add_compare_command(CLI::App& app);   // compare_command.cpp
 void add_converge_command(CLI::App& app);  // converge_command.cpp
+void add_field_command(CLI::App& app);     // field_command.cpp
 void add_equilibria_command(CLI::App& app);  // host/equilibria/cli/equilibria_command.cpp
 void add_map_command(CLI::App& app);         // host/equilibria/cli/map_command.cpp
 void add_branches_command(CLI::App& app);    // host/equilibria/cli/branches_command.cpp
@@ -31,6 +32,7 @@ int run(int argc, char** argv) {
   attsim::cli::add_simulate_command(app);
   attsim::cli::add_compare_command(app);
   attsim::cli::add_converge_command(app);
+  attsim::cli::add_field_command(app);
   attsim::cli::add_equilibria_command(app);
   attsim::cli::add_map_command(app);
   attsim::cli::add_branches_command(app);

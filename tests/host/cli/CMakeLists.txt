@@ -71,3 +71,15 @@ attsim_cli_case(compare_without_python ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/
 attsim_cli_case(converge_json ARGS converge ${CMAKE_CURRENT_SOURCE_DIR}/converge.toml --halvings 3 --json
   --no-plot --out-dir ${work}/converge
   OPTIONS "-DJSON_LENGTHS=dt=4\\;max_angle_error_rad=4\\;order=3" -DCSV=${work}/converge/converge.csv -DCSV_ROWS=4)
+
+# field: the issue's JSON keys, and degree 1 at the geocentric north pole on the reference sphere in 2025
+# is the file's g10, g11, h11 (down = −2 g10 = 58700 nT, north = g11 along φ = 0, east = −h11).
+attsim_cli_case(field_json ARGS field --lat 90 --lon 0 --alt 0 --geocentric --degree 1 --date 2025-01-01 --json
+  OPTIONS "-DJSON_KEYS=north_nT\\;east_nT\\;down_nT\\;total_nT"
+          "-DSTDOUT_MATCH=\"north_nT\": -1410\\.(29999|3)[^,]*,[^\"]*\"east_nT\": -4545\\.(49999|5)[^,]*,[^\"]*\"down_nT\": 58(699\\.9999|700)")
+attsim_cli_case(field_rejects_a_date_after_2030 ARGS field --lat 10 --lon 20 --alt 500e3 --date 2030-06-01
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--date: .*epoch_out_of_range" -DONE_LINE_STDERR=ON)
+attsim_cli_case(field_rejects_a_malformed_date ARGS field --lat 10 --lon 20 --alt 500e3 --date 2026-02-30
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--date: .*day 30" -DONE_LINE_STDERR=ON)
+attsim_cli_case(field_rejects_a_latitude_beyond_the_pole ARGS field --lat 91 --lon 20 --alt 500e3 --date 2026-01-01
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--lat" -DONE_LINE_STDERR=ON)
