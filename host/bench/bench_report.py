@@ -8,7 +8,8 @@ Steps, each from the build directories make bench prepares:
   2. flops: attsim_bench_flops (the counted operations of one step) and the machine's scalar throughput
      (the scalar/flops benchmark), hence the flop floor [ns] and how far the step is from it;
   3. targets: each bare-metal image under qemu-system-arm with the TCG plugin; instructions per step
-     and per right-hand side, per torque set (deterministic: the same on every run);
+     and per right-hand side, per torque set, and per IGRF-14 field evaluation at degrees 4, 8, 13
+     (deterministic: the same on every run);
   4. work-precision: attsim_bench_work_precision, with the cost of each row from 1 and 3.
 Prints the tables and writes one JSON object. Times are CPU times (the machine may be shared);
 instruction counts do not depend on the load at all.
@@ -23,6 +24,8 @@ import sys
 import tempfile
 
 M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
+M4F_IGRF13_FIELD_GOAL = 3000  # issue 15: M4F float, one IGRF-14 evaluation at degree 13, instructions
+IGRF_DEGREES = (4, 8, 13)     # the field cases of the bench image (igrf<N>)
 FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
 
 TARGETS = [  # (key prefix, build dir option, qemu machine, scalar)
@@ -177,7 +180,7 @@ def main():
 
     # 3. Targets.
     plugin = os.path.abspath(os.path.join(bench_dir, "libattsim_insn_count.so"))
-    insns, rhs = {}, {}
+    insns, rhs, field = {}, {}, {}
     builds = {"m4f": a.m4f_build, "m7": a.m7_build}
     for prefix, opt, qemu_machine, scalar in TARGETS:
         elf = os.path.join(builds[opt], "attsim_bench_image.elf")
@@ -186,9 +189,10 @@ def main():
                                       f"-semihosting-config enable=on,target=native -kernel {elf} "
                                       f"-plugin {plugin} -d plugin -D LOG")
         for (kind, case), v in counts.items():
-            (insns if kind == "step" else rhs)[f"{prefix}_{scalar}_{case}"] = round(v, 1)
+            {"step": insns, "rhs": rhs, "field": field}[kind][f"{prefix}_{scalar}_{case}"] = round(v, 1)
     result["target_instructions_per_step"] = insns
     result["target_instructions_per_rhs"] = rhs
+    result["target_instructions_per_field_evaluation"] = field
 
     # 4. Work-precision.
     wp_exe = os.path.join(bench_dir, "attsim_bench_work_precision")
@@ -210,6 +214,9 @@ def main():
         "host_double_all_within_2x_flop_floor": {"ratio": floor["double_all"]["measured_over_floor"],
                                                  "met": floor["double_all"]["measured_over_floor"] <= FLOOR_FACTOR_GOAL},
     }
+    m4f_igrf13 = field["cortex-m4f_float_igrf13"]
+    result["goals"]["m4f_float_igrf13_field_instructions_le_3000"] = {
+        "value": m4f_igrf13, "met": m4f_igrf13 <= M4F_IGRF13_FIELD_GOAL}
 
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
@@ -242,12 +249,17 @@ def main():
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
            for c in cases])
+    table("targets: instructions per IGRF-14 field evaluation B_E(r_E), qemu TCG plugin; host ns (median CPU)",
+          ["degree"] + [f"{p} {s}" for p, _, _, s in TARGETS] + ["host double ns", "host float ns"],
+          [[str(n)] + [f"{field[f'{p}_{s}_igrf{n}']:.0f}" for p, _, _, s in TARGETS]
+           + [f"{ns.get(f'field_{s}_igrf{n}', float('nan')):.1f}" for s in ("double", "float")]
+           for n in IGRF_DEGREES])
     table(f"work-precision: default satellite, all torques, {wp['duration_s']:.0f} s, reference self-check "
           f"{wp['reference_self_check_rad']['all']:.1e} rad",
           ["scalar", "dt [s]", "steps", "max error [rad]", "host ms", "target", "target instructions"],
           [[r["scalar"], f"{r['dt_s']:g}", r["steps"], f"{r['max_angle_error_rad']:.2e}", f"{r['host_ms']:.1f}",
             r["target"], f"{r['target_instructions']:.3g}"] for r in wp["rows"]])
-    print("\ngoals (issue 6):")
+    print("\ngoals (issues 6 and 15):")
     for name, g in result["goals"].items():
         figure = g.get("value", g.get("ratio"))
         print(f"  {name}: {figure} -> {'met' if g['met'] else 'NOT met'}")

@@ -7,6 +7,8 @@
 // the program exits non-zero otherwise. rhs-independent/rhs-chained time one right-hand-side evaluation
 // (throughput and latency: see those functions). A scalar-throughput probe (scalar/flops) gives the machine's
 // rate of independent scalar multiply-adds, the denominator of the flop floor (docs/performance.md).
+// field/<scalar>/igrf<N> times one IGRF-14 evaluation B_E(r_E) at degree N (docs/field.md), at points
+// taken in turn from a fixed set.
 // Run by host/bench/bench_report.py (make bench) with repetitions; any Google Benchmark flag works.
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include "bench_cases.hpp"
 #include "odeint_runner.hpp"
 #include "plain_model.hpp"
+#include "attsim/field/igrf.hpp"
 #include "attsim/sim/simulator.hpp"
 
 namespace {
@@ -150,6 +153,22 @@ template <typename T> void rhs_chained(benchmark::State& state, TorqueMix mix) {
   benchmark::DoNotOptimize(x);
 }
 
+/// One IGRF-14 evaluation per iteration at degree N (epoch 2026.0), 500 km up, cycling over 8 points.
+template <typename T, int N> void igrf_field(benchmark::State& state) {
+  attsim::Igrf<T, N> model;
+  model.init(T(2026.0));
+  attsim::Vec3<T> points[8];
+  for (int i = 0; i < 8; ++i) {
+    const T lat = T(0.4) * T(i - 4), lon = T(0.8) * T(i);
+    points[i] = T(6.878e6) * attsim::Vec3<T>(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+  }
+  unsigned i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.earth_fixed(points[i++ & 7u]));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 template <typename T> void register_all(const char* scalar) {
   for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
     const std::string suffix = std::string("/") + scalar + "/" + attsim::host::bench::mix_name(mix);
@@ -160,6 +179,10 @@ template <typename T> void register_all(const char* scalar) {
   const std::string all = std::string("/") + scalar + "/all";
   benchmark::RegisterBenchmark(("rhs-independent" + all).c_str(), rhs_independent<T>, TorqueMix::all);
   benchmark::RegisterBenchmark(("rhs-chained" + all).c_str(), rhs_chained<T>, TorqueMix::all);
+  const std::string field = std::string("field/") + scalar + "/igrf";
+  benchmark::RegisterBenchmark((field + "4").c_str(), igrf_field<T, 4>);
+  benchmark::RegisterBenchmark((field + "8").c_str(), igrf_field<T, 8>);
+  benchmark::RegisterBenchmark((field + "13").c_str(), igrf_field<T, 13>);
 }
 
 }  // namespace

@@ -7,10 +7,12 @@
 // instruction counter at each mark; this image prints, over semihosting, what each interval held:
 //   "interval <first mark index> <kind> <case> <repetitions>"
 // with kind "step" (instructions / repetitions = per RK4 step, renormalisation and checks included),
-// "rhs" (per evaluation of sys(x, dxdt, t)) or "empty" (two marks back to back: the marks' own cost,
-// subtracted by bench_report.py). Exit status 0 when every simulator step succeeded.
+// "rhs" (per evaluation of sys(x, dxdt, t)), "field" (per IGRF-14 evaluation B_E(r_E), case igrf<N> for
+// the degrees N of field_degrees) or "empty" (two marks back to back: the marks' own cost, subtracted by
+// bench_report.py). Exit status 0 when every simulator step succeeded.
 #include <cstdint>
 
+#include "attsim/field/igrf.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "attsim_baremetal/semihosting.h"
 #include "bench_cases.hpp"
@@ -93,6 +95,28 @@ bool run_case(TorqueMix mix) {
   return s == attsim::Status::ok;
 }
 
+/// Earth-fixed points [m] the field is evaluated at in turn: 500 km up, spread over latitude and longitude.
+const attsim::Vec3<Scalar> field_points[8] = {
+    {Scalar(6.20e6), Scalar(2.10e6), Scalar(1.30e6)},  {Scalar(-3.10e6), Scalar(4.40e6), Scalar(4.10e6)},
+    {Scalar(1.00e5), Scalar(-2.00e5), Scalar(6.87e6)}, {Scalar(-5.90e6), Scalar(-3.20e6), Scalar(-1.00e6)},
+    {Scalar(2.40e6), Scalar(-5.00e6), Scalar(-4.00e6)}, {Scalar(6.80e6), Scalar(0.0), Scalar(9.0e5)},
+    {Scalar(-1.20e6), Scalar(6.50e6), Scalar(-1.90e6)}, {Scalar(3.30e6), Scalar(3.30e6), Scalar(-5.10e6)}};
+
+/// Counts one evaluation of B_E(r_E) of IGRF-14 at degree N (the model initialised for 2026.0).
+template <int N> bool run_field_case(const char* name) {
+  static attsim::Igrf<Scalar, N> model;  // static storage, as on board
+  if (model.init(Scalar(2026.0)) != attsim::Status::ok) return false;
+  const unsigned first = next_mark;
+  mark();
+  for (std::uint32_t i = 0; i < counted_steps; ++i) {
+    const attsim::Vec3<Scalar> b = model.earth_fixed(field_points[i % 8u]);
+    __asm__ volatile("" : : "r"(&b) : "memory");  // each evaluation is kept and redone
+  }
+  mark();
+  report(first, "field", name, counted_steps);
+  return true;
+}
+
 }  // namespace
 
 int main() {
@@ -106,6 +130,9 @@ int main() {
                         TorqueMix::all, TorqueMix::all_inclined}) {
     ok = run_case(mix) && ok;
   }
+  ok = run_field_case<4>("igrf4") && ok;
+  ok = run_field_case<8>("igrf8") && ok;
+  ok = run_field_case<13>("igrf13") && ok;
   semihosting_write0(ok ? "attsim bench image: done\n" : "attsim bench image: a step failed\n");
   return ok ? 0 : 1;
 }

@@ -112,18 +112,25 @@ template <typename T, int N> class Igrf {
     const Term* t = terms_.data();
     const T* beta = kBeta.data();
 
-    // Column m = 0 (h_n0 = 0, no east part): X carries (a/r)^{n+2} P_n^0 / f_n0.
+    // Column m = 0 (h_n0 = 0, no east part): X carries (a/r)^{n+2} P_n^0 / f_n0. Two terms per pass,
+    // the pair (x1, x2) updated in place (no register moves between terms).
     T b_r = T(0), b_t = T(0), b_p = T(0);
     {
-      T x1 = q, x2 = T(0), d1 = T(0), d2 = T(0), np1 = T(2);
-      for (int n = 1; n <= N; ++n, ++t, ++beta, np1 += T(1)) {
-        const T bq = *beta * q;
-        const T x = cu * x1 - bq * x2;
-        const T d = cu * d1 - su * x1 - bq * d2;
-        b_r += np1 * (t->g * x);
-        b_t += t->g * d;
-        x2 = x1, x1 = x, d2 = d1, d1 = d;
+      T x1 = q, x2 = T(0), d1 = T(0), d2 = T(0), np1 = T(2);  // n = 0: X = (a/r)², dX/dθ = 0
+      int n = 1;
+      auto term = [&](T& x_new, T& d_new, T x_prev, T d_prev) {
+        const T bq = *beta++ * q;
+        x_new = cu * x_prev - bq * x_new;
+        d_new = cu * d_prev - su * x_prev - bq * d_new;
+        b_r += np1 * (t->g * x_new);
+        b_t += t->g * d_new;
+        ++t, np1 += T(1);
+      };
+      for (; n + 1 <= N; n += 2) {
+        term(x2, d2, x1, d1);
+        term(x1, d1, x2, d2);
       }
+      if (n <= N) term(x2, d2, x1, d1);
     }
     // Columns m ≥ 1: X carries (a/r)^{n+2} P_n^m / (f_nm sin θ).
     const T w = su * s;  // (a/r) sin² θ: the sin θ · P term of dP/dθ, in units of X
@@ -140,17 +147,23 @@ template <typename T, int N> class Igrf {
       T tg = t->g * d1, th = t->h * d1;   // Σ g dX, Σ h dX
       rg *= np1, rh *= np1;
       ++t, ++beta;
-      for (int n = m + 1; n <= N; ++n, ++t, ++beta) {
+      auto term = [&](T& x_new, T& d_new, T x_prev, T d_prev) {
         np1 += T(1);
-        const T bq = *beta * q;
-        const T x = cu * x1 - bq * x2;
-        const T d = cu * d1 - w * x1 - bq * d2;
-        const T gx = t->g * x, hx = t->h * x;
+        const T bq = *beta++ * q;
+        x_new = cu * x_prev - bq * x_new;
+        d_new = cu * d_prev - w * x_prev - bq * d_new;
+        const T gx = t->g * x_new, hx = t->h * x_new;
         pg += gx, ph += hx;
         rg += np1 * gx, rh += np1 * hx;
-        tg += t->g * d, th += t->h * d;
-        x2 = x1, x1 = x, d2 = d1, d1 = d;
+        tg += t->g * d_new, th += t->h * d_new;
+        ++t;
+      };
+      int n = m + 1;
+      for (; n + 1 <= N; n += 2) {
+        term(x2, d2, x1, d1);
+        term(x1, d1, x2, d2);
       }
+      if (n <= N) term(x2, d2, x1, d1);
       b_r += s * (cm * rg + sm * rh);
       b_t += cm * tg + sm * th;
       b_p += T(m) * (cm * ph - sm * pg);
@@ -192,29 +205,31 @@ template <typename T, int N> class Igrf {
   /// Fills the terms of degree n and the degrees above it (up to N) for the epoch t [yr].
   template <int n> void load(T t) noexcept {
     if constexpr (n <= N) {
-      const auto& rows = igrf14::Degree<n>::centi_nT;
-      constexpr int last = igrf14::model_count - 1;
-      const T since_first = t - first_epoch;
-      int k = static_cast<int>(since_first / T(igrf14::model_step_years));
-      if (k > last) k = last;
-      const T years = since_first - T(k * igrf14::model_step_years);  // [yr] since model k
-      // Interpolation weight per 0.01 nT of the difference to the next model (or of the yearly rate).
-      const T per_centi = (k == last ? years : years / T(igrf14::model_step_years)) / T(100);
-      for (int m = 0; m <= n; ++m) {
-        const T f = schmidt_scale(n, m) * T(1e-9);
-        Term& term = terms_[static_cast<unsigned>(index(n, m))];
-        term.g = f * coefficient(rows[m == 0 ? 0 : 2 * m - 1], k, per_centi);
-        term.h = m == 0 ? T(0) : f * coefficient(rows[2 * m], k, per_centi);
-      }
+      load_degree(n, &igrf14::Degree<n>::centi_nT[0][0], t);
       load<n + 1>(t);
     }
   }
 
-  /// The coefficient [nT] of one row at model k plus the interpolation (or secular-variation) part.
-  static T coefficient(const std::int32_t (&row)[igrf14::model_count + 1], int k, T per_centi) noexcept {
-    constexpr int last = igrf14::model_count - 1;
-    const std::int32_t step = k == last ? row[last + 1] : row[k + 1] - row[k];  // exact in 32 bits
-    return T(row[k]) / T(100) + T(step) * per_centi;
+  /// The terms of degree n from its table (2n+1 rows of model_count+1 values, 0.01 nT) at epoch t [yr].
+  void load_degree(int n, const std::int32_t* rows, T t) noexcept {
+    constexpr int last = igrf14::model_count - 1, stride = igrf14::model_count + 1;
+    const T since_first = t - first_epoch;
+    int k = static_cast<int>(since_first / T(igrf14::model_step_years));
+    if (k > last) k = last;
+    const T years = since_first - T(k * igrf14::model_step_years);  // [yr] since model k
+    // Interpolation weight per 0.01 nT of the difference to the next model (or of the yearly rate).
+    const T per_centi = (k == last ? years : years / T(igrf14::model_step_years)) / T(100);
+    auto coefficient = [&](int row) {
+      const std::int32_t* v = rows + row * stride;
+      const std::int32_t step = k == last ? v[last + 1] : v[k + 1] - v[k];  // exact in 32 bits
+      return T(v[k]) / T(100) + T(step) * per_centi;
+    };
+    for (int m = 0; m <= n; ++m) {
+      const T f = schmidt_scale(n, m) * T(1e-9);
+      Term& term = terms_[static_cast<std::size_t>(index(n, m))];
+      term.g = f * coefficient(m == 0 ? 0 : 2 * m - 1);
+      term.h = m == 0 ? T(0) : f * coefficient(2 * m);
+    }
   }
 
   /// f_nm: Schmidt P_n^m = f_nm · (the recursion's function without (a/r) and the sin θ division).
