@@ -43,7 +43,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(attsim_igrf_header DEPENDS ${igrf_header})
 
-add_library(attsim_firmware STATIC src/c_api.cpp src/status.cpp ${igrf_header})
+add_library(attsim_firmware STATIC src/c_api.cpp src/igrf_c_api.cpp src/status.cpp ${igrf_header})
 add_library(attsim::firmware ALIAS attsim_firmware)
 add_dependencies(attsim_firmware attsim_igrf_header)
 set_target_properties(attsim_firmware PROPERTIES EXPORT_NAME firmware OUTPUT_NAME attsim)

@@ -80,6 +80,7 @@ endif()
 
 foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
   string(TOUPPER ${scalar} SCALAR)
+  string(SUBSTRING ${scalar} 0 1 scalar_suffix)
   set(program attsim_golden_${scalar})
 
   add_executable(${program} golden_check.c golden_scenarios.c golden_run.c ${console})
@@ -136,6 +137,41 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
     VERBATIM)
   add_custom_target(attsim_image_check_${scalar} ALL DEPENDS ${figures})
 
+  # The IGRF configuration (docs/field.md): the IGRF-14 C API in a program of its own, its own budget row.
+  set(igrf_program attsim_igrf_${scalar})
+  add_executable(${igrf_program} igrf_check.c ${console})
+  set_target_properties(${igrf_program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
+  target_include_directories(${igrf_program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${igrf_program} PRIVATE GOLDEN_SCALAR_${SCALAR})
+  target_compile_options(${igrf_program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
+  target_link_libraries(${igrf_program} PRIVATE attsim::firmware ${console_libs})
+  target_link_options(${igrf_program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${igrf_program}>.map)
+  set(igrf_budget_args "")
+  foreach(item IN LISTS ATTSIM_CROSS_IGRF_BUDGET_${scalar})
+    list(APPEND igrf_budget_args --budget ${item})
+  endforeach()
+  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
+    list(APPEND igrf_budget_args --forbid-double)
+  endif()
+  if(ATTSIM_CROSS_BAREMETAL)
+    list(APPEND igrf_budget_args --whole-image)
+  else()
+    list(APPEND igrf_budget_args --archive $<TARGET_FILE:attsim_firmware>)
+  endif()
+  set(igrf_figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_igrf13_${scalar}.json)
+  add_custom_command(
+    OUTPUT ${igrf_figures}
+    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
+            --scalar ${scalar} --config igrf13 --root attsim_igrf_field_${scalar_suffix} --state-part igrf13
+            --elf $<TARGET_FILE:${igrf_program}> --map $<TARGET_FILE:${igrf_program}>.map
+            --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir} --probe $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
+            ${igrf_budget_args} --json ${igrf_figures}
+    DEPENDS ${igrf_program} attsim_size_probe_${scalar} $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
+    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar} IGRF-14"
+    VERBATIM)
+  add_custom_target(attsim_image_check_igrf13_${scalar} ALL DEPENDS ${igrf_figures})
+
   # The golden check, run twice (bit-identical output), where the target can run.
   set(output ${CMAKE_CURRENT_BINARY_DIR}/golden_${scalar}.out)
   if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
@@ -151,4 +187,9 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
   add_test(NAME cross_golden_${scalar}
            COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DOUTPUT=${output} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
   set_tests_properties(cross_golden_${scalar} PROPERTIES TIMEOUT 600)
+  string(REPLACE "$<TARGET_FILE:${program}>" "$<TARGET_FILE:${igrf_program}>" igrf_run "${run}")
+  add_test(NAME cross_igrf_${scalar}
+           COMMAND ${CMAKE_COMMAND} "-DRUN=${igrf_run}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/igrf_${scalar}.out
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+  set_tests_properties(cross_igrf_${scalar} PROPERTIES TIMEOUT 300)
 endforeach()

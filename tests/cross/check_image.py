@@ -4,7 +4,10 @@
 Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
   check_image.py --target T --scalar S --elf PROG --map PROG.map --nm NM --ci-dir DIR --probe OBJ
                  (--whole-image | --archive libattsim.a) [--budget key=value ...] [--goal key=value ...]
-                 [--forbid-double] --json OUT
+                 [--forbid-double] [--config NAME --root FUNCTION --state-part PART] --json OUT
+  --config names the firmware configuration of the row (default "standard": the simulator, its root
+  attsim_step_<s> and state part "simulator"; "igrf13": the IGRF-14 C API, root attsim_igrf_field_<s>,
+  state part "igrf13").
   * forbidden symbols: the program (--whole-image: a static image, every symbol it holds; otherwise the
     firmware archive's own references) must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
     unwinding, abort; with --forbid-double not a single double-precision helper (__aeabi_d*, *df*).
@@ -223,7 +226,7 @@ def check(args):
     sizes = map_sizes(args.map)
     probe = probe_sizes(args.nm, args.probe)
     nodes, edges = read_call_graph(args.ci_dir)
-    root = f"attsim_step_{args.scalar[0]}"
+    root = args.root or f"attsim_step_{args.scalar[0]}"
     if root not in nodes:
         problems.append(f"{root} not found in the call graph under {args.ci_dir} (was -fcallgraph-info=su used?)")
         stack, path, externals = None, [], []
@@ -233,12 +236,12 @@ def check(args):
         problems.append("the stack of a step is unbounded: " + " -> ".join(path))
 
     figures = {
-        "target": args.target, "scalar": args.scalar,
+        "target": args.target, "scalar": args.scalar, "config": args.config, "root": root,
         "text": sizes["firmware"]["text"], "data": sizes["firmware"]["data"], "bss": sizes["firmware"]["bss"],
         "runtime_text": sizes["runtime"]["text"], "runtime_data": sizes["runtime"]["data"],
         "runtime_bss": sizes["runtime"]["bss"],
         "program_text": sizes["program"]["text"],
-        "state": probe.get("simulator"), "state_parts": probe,
+        "state": probe.get(args.state_part), "state_parts": probe,
         "stack": stack, "stack_path": demangled_path(path, nodes), "stack_externals": externals,
         "double_helpers": len(double_helpers), "budgets": {},
     }
@@ -278,12 +281,13 @@ def fmt_budget(figures, key):
 
 
 def print_check(f):
-    print(f"attsim image check: {f['target']} ({f['scalar']}) — firmware in the linked program, bytes"
-          " (measured / enforced budget)")
+    print(f"attsim image check: {f['target']} ({f['scalar']}, {f.get('config', 'standard')}) — firmware in the"
+          " linked program, bytes (measured / enforced budget)")
     rows = [("text (code + rodata)", fmt_budget(f, "text")), (".data", fmt_budget(f, "data")),
             (".bss", fmt_budget(f, "bss")),
-            (f"state: sizeof(Simulator<{f['scalar']}>)", fmt_budget(f, "state")),
-            ("stack of a step (call graph)", fmt_budget(f, "stack")),
+            ("state: " + (f"sizeof(Simulator<{f['scalar']}>)" if f.get("config", "standard") == "standard"
+                          else "the model's storage"), fmt_budget(f, "state")),
+            (f"stack of {f.get('root', 'a step')} (call graph)", fmt_budget(f, "stack")),
             ("C runtime text/data/bss", f"{f['runtime_text']}/{f['runtime_data']}/{f['runtime_bss']}"),
             ("double-precision helpers", str(f["double_helpers"]))]
     for name, value in rows:
@@ -320,11 +324,12 @@ def table(paths, markdown):
     for p in paths:
         with open(p, encoding="utf-8") as f:
             fig = json.load(f)
-        painted = painted_stack(p, fig["scalar"])
-        rows.append([fig["target"], fig["scalar"], fmt_budget(fig, "text"), fmt_budget(fig, "data"),
+        config = fig.get("config", "standard")
+        painted = painted_stack(p, fig["scalar"]) if config == "standard" else None
+        rows.append([fig["target"], fig["scalar"], config, fmt_budget(fig, "text"), fmt_budget(fig, "data"),
                      fmt_budget(fig, "bss"), fmt_budget(fig, "state"), fmt_budget(fig, "stack"),
                      fmt_painted(fig, painted), str(fig["runtime_text"])])
-    head = ["target", "scalar", "text", "data", "bss", "state", "stack (graph)", "stack (painted)",
+    head = ["target", "scalar", "config", "text", "data", "bss", "state", "stack (graph)", "stack (painted)",
             "C runtime text"]
     if markdown:
         print("| " + " | ".join(head) + " |")
@@ -355,6 +360,9 @@ def main():
     ap.add_argument("--forbid-double", action="store_true")
     ap.add_argument("--archive", help="libattsim.a: its references are checked when not --whole-image")
     ap.add_argument("--whole-image", action="store_true", help="check every symbol of the (static) image")
+    ap.add_argument("--config", default="standard", help="configuration the row describes")
+    ap.add_argument("--root", help="call-graph root of the stack figure (default attsim_step_<s>)")
+    ap.add_argument("--state-part", default="simulator", help="size-probe part reported as the state")
     ap.add_argument("--json")
     args = ap.parse_args()
     if args.table:

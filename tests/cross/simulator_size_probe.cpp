@@ -21,3 +21,14 @@ attsim::Rk4<attsim::StateVector<S>> attsim_probe_rk4;         //!< RK4 stage buf
 attsim::StateVector<S> attsim_probe_state;                    //!< one state vector (x_, x_next_)
 attsim::TickClock<S> attsim_probe_clock;                      //!< time keeping
 }
+
+// The IGRF configuration's state: the C API's model storage (attsim/attsim_igrf.h).
+#include "attsim/attsim_igrf.h"
+
+template <typename T> struct IgrfStorage;
+template <> struct IgrfStorage<float> { using type = attsim_igrf_f; };
+template <> struct IgrfStorage<double> { using type = attsim_igrf_d; };
+
+extern "C" {
+IgrfStorage<S>::type attsim_probe_igrf13;  //!< IGRF-14 degree 13 in its C API storage
+}

@@ -10,6 +10,8 @@
 #   ATTSIM_CROSS_GOAL_<s>       "key=bytes;..." the product's goals, reported as met or not met
 #   ATTSIM_CROSS_PAINTED_LIMIT  [bytes] enforced on the stack the image measures by painting (bare metal)
 #   ATTSIM_CROSS_PAINTED_GOAL   [bytes] reported against that measurement
+#   ATTSIM_CROSS_IGRF_BUDGET_<s> "key=bytes;..." enforced on the IGRF configuration's program (attsim_igrf_<s>:
+#                               the IGRF-14 C API, degree 13; stack = attsim_igrf_field_<s>'s call graph)
 # Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
 # the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
 # by a regression guard (docs/integration.md lists both).
@@ -23,6 +25,8 @@ set(ATTSIM_CROSS_GOAL_float "")
 set(ATTSIM_CROSS_GOAL_double "")
 set(ATTSIM_CROSS_PAINTED_LIMIT "")
 set(ATTSIM_CROSS_PAINTED_GOAL "")
+set(ATTSIM_CROSS_IGRF_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_IGRF_BUDGET_double "data=0;bss=0")
 
 if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_SCALARS float)
