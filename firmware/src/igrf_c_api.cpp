@@ -24,12 +24,12 @@ static_assert(alignof(IgrfSlot<double>) <= alignof(attsim_igrf_d), "attsim_igrf_
 
 template <typename T, typename Storage> attsim_status init(Storage* storage, T year) {
   if (storage == nullptr) return ATTSIM_NULL_ARGUMENT;
-  attsim::Igrf<T, 13> model;
-  const attsim::Status s = model.init(year);  // formed aside, so a refused epoch keeps the storage
-  if (s != attsim::Status::ok) return static_cast<attsim_status>(s);
-  IgrfSlot<T>* out = new (&storage->opaque) IgrfSlot<T>{kMagic, model};
-  (void)out;
-  return ATTSIM_OK;
+  using Model = attsim::Igrf<T, 13>;
+  // The one refusal of Igrf::init, checked before the storage is touched (no model copy on the stack).
+  if (!(year >= Model::first_epoch && year <= Model::last_epoch)) return ATTSIM_EPOCH_OUT_OF_RANGE;
+  IgrfSlot<T>* out = new (&storage->opaque) IgrfSlot<T>{};
+  out->magic = kMagic;
+  return static_cast<attsim_status>(out->model.init(year));
 }
 
 template <typename T, typename Storage> attsim_status field(const Storage* storage, const T r_E[3], T B_E[3]) {
