@@ -22,6 +22,11 @@ foreach(t IN LISTS firmware_tests)
   attsim_add_test(${name} ${t}.cpp)
 endforeach()
 
+# IGRF: the suite reads the data file itself (firmware/data/igrf14coeffs.txt).
+attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
+target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
+target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The no-heap proof replaces the allocator in its own executable.
 attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
 
@@ -39,6 +44,7 @@ add_test(NAME firmware_c_api_layout_check COMMAND firmware_c_api_layout_check)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
 attsim_add_test(firmware_c_api_storage_test c_api/storage_test.cpp)
+attsim_add_test(firmware_c_api_igrf_c_api_test c_api/igrf_c_api_test.cpp)
 
 # The firmware headers refuse the flags that delete the finiteness guards and the compensated update
 # (core/fp_model.hpp): each test builds an object with the flag and passes only on the header's #error.

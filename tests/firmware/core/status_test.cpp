@@ -36,6 +36,7 @@ const Code kCodes[] = {
     {ATTSIM_SIMULATOR_FAULTED, attsim::Status::simulator_faulted, "simulator_faulted"},
     {ATTSIM_STEP_COUNT_TOO_LARGE, attsim::Status::step_count_too_large, "step_count_too_large"},
     {ATTSIM_ENERGY_UNDEFINED, attsim::Status::energy_undefined, "energy_undefined"},
+    {ATTSIM_EPOCH_OUT_OF_RANGE, attsim::Status::epoch_out_of_range, "epoch_out_of_range"},
 };
 
 // The value whose name is `name`, searching every status through status_name; −1 if none.

@@ -39,7 +39,9 @@
   X(STEP_COUNT_TOO_LARGE, step_count_too_large,                                                            \
     "the steps requested exceed the per-call limit or the tick counter's range")                           \
   X(ENERGY_UNDEFINED, energy_undefined,                                                                    \
-    "the Jacobi integral is not defined for an inclined orbit with magnetic torques")
+    "the Jacobi integral is not defined for an inclined orbit with magnetic torques")                     \
+  X(EPOCH_OUT_OF_RANGE, epoch_out_of_range,                                                                \
+    "the epoch is outside the field model's validity (IGRF-14: 1900.0 to 2030.0)")
 /* clang-format on */
 
 #endif /* ATTSIM_CORE_STATUS_LIST_H */
