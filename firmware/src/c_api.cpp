@@ -1,15 +1,16 @@
 // c_api.cpp — the extern "C" API of attsim/attsim.h over attsim::Simulator<T>.
 //
-// The opaque storage holds a Slot: a magic word written by a successful init (so a zeroed or
-// never-initialised struct is reported as not_initialised) and the simulator itself, constructed in
-// place; the passive-magnetic storage holds a PassiveSlot, with a magic word of its own. Nothing here
-// allocates.
-#include <cstdint>
-#include <new>
-
+// The opaque storage holds a Slot: a header written last by a successful init, then the simulator
+// itself, constructed in place. The header is a magic word per scalar (so zeroed storage, garbage, or
+// the other scalar's storage is reported as not_initialised) and the storage's own address folded to
+// 32 bits (so a byte copy of an initialised storage elsewhere is not taken for a simulator). It is read
+// with memcpy, as bytes of the caller's storage, before anything is accessed as a Slot. Nothing here
+// allocates. The passive-magnetic storage (c_api_passive.cpp) has the same header with magic words of
+// its own.
 #include "c_api_internal.hpp"
 
-using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): this file's own helpers
+using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
+
 
 extern "C" {
 
@@ -49,9 +50,7 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
     return read<T>(sim, energy, [&](const attsim::Simulator<T>& m) { return to_c(m.energy(*energy)); }); \
   }                                                                                                    \
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out) {            \
-    return read<T>(sim, out, [&](const attsim::Simulator<T>& m) {                                      \
-      return torques_out<T>(m.torques(), *out);                                                        \
-    });                                                                                                \
+    return read<T>(sim, out, [&](const attsim::Simulator<T>& m) { return torques_out<T>(m.torques(), *out); }); \
   }
 
 ATTSIM_DEFINE_C_API(f, float)

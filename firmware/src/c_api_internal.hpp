@@ -1,32 +1,37 @@
 // c_api_internal.hpp — what the C API's translation units share (c_api.cpp: the standard set;
-// c_api_passive.cpp: the passive-magnetic set): the scalar-to-C-type map, the storage slots and the
-// conversions. Not installed; not part of the API.
+// c_api_passive.cpp: the passive-magnetic set): the scalar-to-C-type map, the storage header, the
+// parameter conversions. Not installed; not part of the API. See c_api.cpp for the storage layout.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <new>
+#include <type_traits>
 
 #include "attsim/attsim.h"
 #include "attsim/sim/simulator.hpp"
 
 namespace attsim::c_api {
 
-
 using attsim::Status;
 
-constexpr std::uint32_t kMagic = 0x41545453u;  // "ATTS"
-
+// The header comes first: ready() reads it from the first bytes of the storage.
 template <typename T> struct Slot {
-  std::uint32_t magic;
+  std::uint32_t magic;   //!< kMagic<T> once initialised
+  std::uint32_t where;   //!< address_tag of the storage it was initialised in
   attsim::Simulator<T> sim;
 };
 
-constexpr std::uint32_t kPassiveMagic = 0x41545450u;  // "ATTP"
+// "ATSF" / "ATSD" in memory order on a little-endian target.
+template <typename T> constexpr std::uint32_t kMagic = std::is_same<T, float>::value ? 0x46535441u : 0x44535441u;
 
-template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
-template <typename T> struct PassiveSlot {
-  std::uint32_t magic;
-  PassiveSim<T> sim;
-};
+// The storage's address folded to 32 bits.
+inline std::uint32_t address_tag(const void* storage) {
+  const auto a = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(storage));
+  return static_cast<std::uint32_t>(a ^ (a >> 32));
+}
+
 
 template <typename T> struct Api;  // maps a scalar to its C types
 template <> struct Api<float> {
@@ -52,77 +57,58 @@ static_assert(sizeof(Slot<float>) <= sizeof(attsim_sim_f), "attsim_sim_f storage
 static_assert(sizeof(Slot<double>) <= sizeof(attsim_sim_d), "attsim_sim_d storage too small");
 static_assert(alignof(Slot<float>) <= alignof(attsim_sim_f), "attsim_sim_f storage under-aligned");
 static_assert(alignof(Slot<double>) <= alignof(attsim_sim_d), "attsim_sim_d storage under-aligned");
-static_assert(sizeof(PassiveSlot<float>) <= sizeof(attsim_passive_sim_f), "attsim_passive_sim_f storage too small");
-static_assert(sizeof(PassiveSlot<double>) <= sizeof(attsim_passive_sim_d), "attsim_passive_sim_d storage too small");
-static_assert(alignof(PassiveSlot<float>) <= alignof(attsim_passive_sim_f), "attsim_passive_sim_f under-aligned");
-static_assert(alignof(PassiveSlot<double>) <= alignof(attsim_passive_sim_d), "attsim_passive_sim_d under-aligned");
 
 inline attsim_status to_c(Status s) { return static_cast<attsim_status>(s); }
-
-template <typename T> Slot<T>* slot(typename Api<T>::Storage* s) { return reinterpret_cast<Slot<T>*>(&s->opaque); }
-template <typename T> const Slot<T>* slot(const typename Api<T>::Storage* s) {
-  return reinterpret_cast<const Slot<T>*>(&s->opaque);
-}
-
 
 template <typename T> void copy3(const attsim::Vec3<T>& v, T out[3]) {
   for (int i = 0; i < 3; ++i) out[i] = v(i);
 }
 template <typename T> attsim::Vec3<T> vec3(const T in[3]) { return attsim::Vec3<T>(in[0], in[1], in[2]); }
 
+// One field between the C struct and SimulatorParams: a value, a 0/1 switch, or a vector.
+template <typename T> void from_c(T& out, const T& in) { out = in; }
+inline void from_c(bool& out, int in) { out = in != 0; }
+template <typename T, std::size_t N, typename Vec> void from_c(Vec& out, const T (&in)[N]) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out(static_cast<Eigen::Index>(i)) = in[i];
+}
+template <typename T> void to_c(T& out, const T& in) { out = in; }
+inline void to_c(int& out, bool in) { out = in ? 1 : 0; }
+template <typename T, std::size_t N, typename Vec> void to_c(T (&out)[N], const Vec& in) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out[i] = in(static_cast<Eigen::Index>(i));
+}
+
+// The COPY fields of attsim/sim/param_list.h, converted one to one; the SHELL ones are below.
+#define ATTSIM_COPY_IF_COPY(...) __VA_ARGS__
+#define ATTSIM_COPY_IF_SHELL(...)
+#define ATTSIM_DEFAULT_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(to_c(p->name, d.member);)
+#define ATTSIM_FROM_C_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(from_c(p.member, c.name);)
+
 template <typename T> attsim_status params_default(typename Api<T>::Params* p) {
   if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
   const attsim::SimulatorParams<T> d;
-  for (int i = 0; i < 3; ++i) {
-    p->inertia[i] = d.inertia(i);
-    p->magnet_dipole[i] = T(0);
-    p->shell_axis[i] = i == 2 ? T(1) : T(0);
-    p->center_of_pressure[i] = T(0);
-    p->omega_BN_B[i] = d.omega_BN_B(i);
-  }
-  p->orbit_radius = d.orbit.radius;
-  p->inclination = d.orbit.inclination;
-  p->arg_latitude0 = d.orbit.arg_latitude0;
-  p->mu = d.orbit.mu;
-  p->field_equatorial = d.field.equatorial;
-  p->field_reference_radius = d.field.reference_radius;
-  p->gravity_gradient_enabled = 1;
-  p->magnet_enabled = 0;
-  p->shell_enabled = 0;
+  ATTSIM_PARAM_LIST(ATTSIM_DEFAULT_FIELD, T)
+  // The shell's (k, axis) form: no induced magnetization, along body z.
   p->shell_k = T(0);
-  p->aero_enabled = 0;
-  p->drag_force = T(0);
-  for (int i = 0; i < 4; ++i) p->q_OB[i] = d.q_OB(i);
-  p->dt = d.dt;
-  p->t0 = d.t0;
+  for (int i = 0; i < 3; ++i) p->shell_axis[i] = i == 2 ? T(1) : T(0);
   return ATTSIM_OK;
 }
 
 template <typename T>
 Status to_params(const typename Api<T>::Params& c, attsim::SimulatorParams<T>& p) {
-  p.inertia = vec3<T>(c.inertia);
-  p.orbit.radius = c.orbit_radius;
-  p.orbit.inclination = c.inclination;
-  p.orbit.arg_latitude0 = c.arg_latitude0;
-  p.orbit.mu = c.mu;
-  p.field.equatorial = c.field_equatorial;
-  p.field.reference_radius = c.field_reference_radius;
-  p.gravity_gradient.enabled = c.gravity_gradient_enabled != 0;
-  p.magnet.enabled = c.magnet_enabled != 0;
-  p.magnet.m_B = vec3<T>(c.magnet_dipole);
-  if (c.shell_enabled != 0) {
+  ATTSIM_PARAM_LIST(ATTSIM_FROM_C_FIELD, T)
+  if (p.shell.enabled) {
     const Status s = attsim::make_shell<T>(c.shell_k, vec3<T>(c.shell_axis), p.shell);
     if (s != Status::ok) return s;
   }
-  p.aero.enabled = c.aero_enabled != 0;
-  p.aero.force = c.drag_force;
-  p.aero.r_cp_B = vec3<T>(c.center_of_pressure);
-  p.q_OB = attsim::Vec4<T>(c.q_OB[0], c.q_OB[1], c.q_OB[2], c.q_OB[3]);
-  p.omega_BN_B = vec3<T>(c.omega_BN_B);
-  p.dt = c.dt;
-  p.t0 = c.t0;
   return Status::ok;
 }
+
+#undef ATTSIM_FROM_C_FIELD
+#undef ATTSIM_DEFAULT_FIELD
+#undef ATTSIM_COPY_IF_SHELL
+#undef ATTSIM_COPY_IF_COPY
 
 template <typename T> attsim_status init(typename Api<T>::Storage* storage, const typename Api<T>::Params* c) {
   if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
@@ -133,28 +119,31 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   if (s != Status::ok) return to_c(s);
   Slot<T>* out = new (&storage->opaque) Slot<T>{};
   out->sim.init(p);  // cannot fail: p is valid
-  out->magic = kMagic;
+  out->where = address_tag(storage);
+  out->magic = kMagic<T>;
   return ATTSIM_OK;
 }
 
+// Whether the storage holds a simulator initialised there with this magic: null_argument,
+// not_initialised or ok. One out-of-line function for every call of both scalars (flash).
+[[gnu::noinline]] inline attsim_status header_status(const void* storage, std::uint32_t magic) {
+  if (storage == nullptr) return ATTSIM_NULL_ARGUMENT;
+  std::uint32_t header[2];
+  std::memcpy(header, storage, sizeof header);
+  return header[0] == magic && header[1] == address_tag(storage) ? ATTSIM_OK : ATTSIM_NOT_INITIALISED;
+}
+
 // The initialised simulator in storage, or null with `status` set.
-template <typename Storage, typename SlotT> SlotT* ready(Storage* storage, attsim_status& status) {
-  if (storage == nullptr) {
-    status = ATTSIM_NULL_ARGUMENT;
-    return nullptr;
-  }
-  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
-  if (s->magic != kMagic) {
-    status = ATTSIM_NOT_INITIALISED;
-    return nullptr;
-  }
-  status = ATTSIM_OK;
-  return s;
+template <typename T, typename Storage> auto ready(Storage* storage, attsim_status& status) {
+  using SlotT = std::conditional_t<std::is_const<Storage>::value, const Slot<T>, Slot<T>>;
+  status = header_status(storage, kMagic<T>);
+  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
+  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
 }
 
 template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
   attsim_status st;
-  Slot<T>* s = ready<typename Api<T>::Storage, Slot<T>>(storage, st);
+  Slot<T>* s = ready<T>(storage, st);
   return s == nullptr ? st : to_c(s->sim.step(n));
 }
 
@@ -162,11 +151,12 @@ template <typename T> attsim_status step(typename Api<T>::Storage* storage, std:
 template <typename T, typename Out, typename F>
 attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
   attsim_status st;
-  const Slot<T>* s = ready<const typename Api<T>::Storage, const Slot<T>>(storage, st);
+  const Slot<T>* s = ready<T>(storage, st);
   if (s == nullptr) return st;
   if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
   return f(s->sim);
 }
+
 
 // The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
 template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
@@ -180,6 +170,5 @@ template <typename T, typename Telemetry, typename Out> attsim_status torques_ou
   copy3<T>(tt.total, out.total);
   return ATTSIM_OK;
 }
-
 
 }  // namespace attsim::c_api

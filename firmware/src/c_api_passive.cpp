@@ -10,6 +10,24 @@ namespace {
 
 using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
 
+template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
+
+// The same header as the standard Slot (c_api.cpp), with magic words of its own.
+template <typename T> struct PassiveSlot {
+  std::uint32_t magic;  //!< kPassiveMagic<T> once initialised
+  std::uint32_t where;  //!< address_tag of the storage it was initialised in
+  PassiveSim<T> sim;
+};
+
+// "ATPF" / "ATPD" in memory order on a little-endian target.
+template <typename T>
+constexpr std::uint32_t kPassiveMagic = std::is_same<T, float>::value ? 0x46505441u : 0x44505441u;
+
+static_assert(sizeof(PassiveSlot<float>) <= sizeof(attsim_passive_sim_f), "attsim_passive_sim_f storage too small");
+static_assert(sizeof(PassiveSlot<double>) <= sizeof(attsim_passive_sim_d), "attsim_passive_sim_d storage too small");
+static_assert(alignof(PassiveSlot<float>) <= alignof(attsim_passive_sim_f), "attsim_passive_sim_f under-aligned");
+static_assert(alignof(PassiveSlot<double>) <= alignof(attsim_passive_sim_d), "attsim_passive_sim_d under-aligned");
+
 // --- The passive-magnetic set -------------------------------------------------------------------
 
 template <typename T> attsim_status passive_params_default(typename Api<T>::PassiveParams* p) {
@@ -64,34 +82,29 @@ attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typen
   // Default-initialised in place (no temporary of the slot's size on the stack).
   PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>;
   out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
-  out->magic = kPassiveMagic;
+  out->where = address_tag(storage);
+  out->magic = kPassiveMagic<T>;
   return ATTSIM_OK;
 }
 
-template <typename Storage, typename SlotT> SlotT* passive_ready(Storage* storage, attsim_status& status) {
-  if (storage == nullptr) {
-    status = ATTSIM_NULL_ARGUMENT;
-    return nullptr;
-  }
-  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
-  if (s->magic != kPassiveMagic) {
-    status = ATTSIM_NOT_INITIALISED;
-    return nullptr;
-  }
-  status = ATTSIM_OK;
-  return s;
+// The initialised passive simulator in storage, or null with `status` set.
+template <typename T, typename Storage> auto passive_ready(Storage* storage, attsim_status& status) {
+  using SlotT = std::conditional_t<std::is_const<Storage>::value, const PassiveSlot<T>, PassiveSlot<T>>;
+  status = header_status(storage, kPassiveMagic<T>);
+  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
+  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
 }
 
 template <typename T> attsim_status passive_step(typename Api<T>::PassiveStorage* storage, std::uint32_t n) {
   attsim_status st;
-  PassiveSlot<T>* s = passive_ready<typename Api<T>::PassiveStorage, PassiveSlot<T>>(storage, st);
+  PassiveSlot<T>* s = passive_ready<T>(storage, st);
   return s == nullptr ? st : to_c(s->sim.step(n));
 }
 
 template <typename T, typename Out, typename F>
 attsim_status passive_read(const typename Api<T>::PassiveStorage* storage, const Out* out, F f) {
   attsim_status st;
-  const PassiveSlot<T>* s = passive_ready<const typename Api<T>::PassiveStorage, const PassiveSlot<T>>(storage, st);
+  const PassiveSlot<T>* s = passive_ready<T>(storage, st);
   if (s == nullptr) return st;
   if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
   return f(s->sim);

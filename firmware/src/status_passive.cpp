@@ -4,20 +4,10 @@
 namespace attsim::detail {
 
 namespace {
-constexpr const char* kPassiveStatusName[] = {
-    "zero_rod_axis",
-    "non_positive_rod_volume",
-    "non_positive_rod_coercivity",
-    "non_positive_rod_saturation",
-    "invalid_rod_remanence",
-    "rod_flux_density_out_of_range",
-    "too_many_rods",
-    "asymmetric_eddy_tensor",
-    "indefinite_eddy_tensor",
-};
-static_assert(sizeof(kPassiveStatusName) / sizeof(kPassiveStatusName[0]) ==
-                  static_cast<unsigned>(status_count - first_passive_status),
-              "every passive-magnetic Status needs a name");
+#define ATTSIM_STATUS_NAME_(CNAME, name, message) #name,
+// Indexed by the Status value less first_passive_status.
+constexpr const char* kPassiveStatusName[] = {ATTSIM_STATUS_LIST_PASSIVE(ATTSIM_STATUS_NAME_)};
+#undef ATTSIM_STATUS_NAME_
 }  // namespace
 
 const char* passive_status_name(Status s) noexcept {

@@ -4,7 +4,10 @@
 Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
   check_image.py --target T --scalar S --elf PROG --map PROG.map --nm NM --ci-dir DIR --probe OBJ
                  (--whole-image | --archive libattsim.a) [--budget key=value ...] [--goal key=value ...]
-                 [--forbid-double] [--config NAME --root FUNCTION] --json OUT
+                 [--forbid-double] [--config NAME --root FUNCTION --state-part PART] --json OUT
+  --config names the firmware configuration of the row (default "standard": the simulator, its root
+  attsim_step_<s> and state part "simulator"; "igrf13": the IGRF-14 C API, root attsim_igrf_field_<s>,
+  state part "igrf13").
   * forbidden symbols: the program (--whole-image: a static image, every symbol it holds; otherwise the
     firmware archive's own references) must not contain malloc/free/sbrk, operator new/delete, __cxa_*,
     unwinding, abort; with --forbid-double not a single double-precision helper (__aeabi_d*, *df*).
@@ -12,9 +15,7 @@ Check mode (run by the build after each link, tests/cross/CMakeLists.txt):
     sections that came from libattsim.a, summed from the linker map (only what the linker kept, after
     --gc-sections).
   * state: sizeof(attsim::Simulator<S>) and its parts, from the symbol sizes of the size probe object.
-  * config: the model set the program runs ("standard", or e.g. "rods" for the passive-magnetic C API,
-    whose row is printed apart); --root names its step function (default attsim_step_<s>).
-  * stack: worst-case stack of the step (--root) from GCC's -fcallgraph-info=su call graph (.ci files):
+  * stack: worst-case stack of attsim_step_<s> from GCC's -fcallgraph-info=su call graph (.ci files):
     own frame + deepest callee, recursively; library functions outside the firmware (sqrtf, sinf, ...)
     have no frame information and are listed.
   * budgets: every --budget key=value ([bytes]; keys text, data, bss, state, stack) is enforced; a
@@ -235,12 +236,12 @@ def check(args):
         problems.append("the stack of a step is unbounded: " + " -> ".join(path))
 
     figures = {
-        "target": args.target, "scalar": args.scalar, "config": args.config,
+        "target": args.target, "scalar": args.scalar, "config": args.config, "root": root,
         "text": sizes["firmware"]["text"], "data": sizes["firmware"]["data"], "bss": sizes["firmware"]["bss"],
         "runtime_text": sizes["runtime"]["text"], "runtime_data": sizes["runtime"]["data"],
         "runtime_bss": sizes["runtime"]["bss"],
         "program_text": sizes["program"]["text"],
-        "state": probe.get("simulator"), "state_parts": probe,
+        "state": probe.get(args.state_part), "state_parts": probe,
         "stack": stack, "stack_path": demangled_path(path, nodes), "stack_externals": externals,
         "double_helpers": len(double_helpers), "budgets": {},
     }
@@ -280,12 +281,13 @@ def fmt_budget(figures, key):
 
 
 def print_check(f):
-    print(f"attsim image check: {f['target']} ({f['scalar']}) — firmware in the linked program, bytes"
-          " (measured / enforced budget)")
+    print(f"attsim image check: {f['target']} ({f['scalar']}, {f.get('config', 'standard')}) — firmware in the"
+          " linked program, bytes (measured / enforced budget)")
     rows = [("text (code + rodata)", fmt_budget(f, "text")), (".data", fmt_budget(f, "data")),
             (".bss", fmt_budget(f, "bss")),
-            (f"state: sizeof(Simulator<{f['scalar']}>)", fmt_budget(f, "state")),
-            ("stack of a step (call graph)", fmt_budget(f, "stack")),
+            ("state: " + (f"sizeof(Simulator<{f['scalar']}>)" if f.get("config", "standard") == "standard"
+                          else "the model's storage"), fmt_budget(f, "state")),
+            (f"stack of {f.get('root', 'a step')} (call graph)", fmt_budget(f, "stack")),
             ("C runtime text/data/bss", f"{f['runtime_text']}/{f['runtime_data']}/{f['runtime_bss']}"),
             ("double-precision helpers", str(f["double_helpers"]))]
     for name, value in rows:
@@ -300,9 +302,7 @@ def print_check(f):
               + " ".join(f["stack_externals"]))
 
 
-def painted_stack(json_path, scalar, config="standard"):
-    if config != "standard":
-        return None  # only the golden images paint their stack
+def painted_stack(json_path, scalar):
     out = os.path.join(os.path.dirname(json_path), f"golden_{scalar}.out")
     if not os.path.exists(out):
         return None
@@ -325,12 +325,11 @@ def table(paths, markdown):
         with open(p, encoding="utf-8") as f:
             fig = json.load(f)
         config = fig.get("config", "standard")
-        painted = painted_stack(p, fig["scalar"], config)
-        target = fig["target"] + ("" if config == "standard" else f" ({config})")
-        rows.append([target, fig["scalar"], fmt_budget(fig, "text"), fmt_budget(fig, "data"),
+        painted = painted_stack(p, fig["scalar"]) if config == "standard" else None
+        rows.append([fig["target"], fig["scalar"], config, fmt_budget(fig, "text"), fmt_budget(fig, "data"),
                      fmt_budget(fig, "bss"), fmt_budget(fig, "state"), fmt_budget(fig, "stack"),
                      fmt_painted(fig, painted), str(fig["runtime_text"])])
-    head = ["target", "scalar", "text", "data", "bss", "state", "stack (graph)", "stack (painted)",
+    head = ["target", "scalar", "config", "text", "data", "bss", "state", "stack (graph)", "stack (painted)",
             "C runtime text"]
     if markdown:
         print("| " + " | ".join(head) + " |")
@@ -356,13 +355,14 @@ def main():
     ap.add_argument("--nm")
     ap.add_argument("--ci-dir")
     ap.add_argument("--probe")
-    ap.add_argument("--config", default="standard", help="model set the program runs (a row of the table)")
-    ap.add_argument("--root", help="function whose stack is measured (default attsim_step_<s>)")
     ap.add_argument("--budget", action="append", help="key=bytes, enforced")
     ap.add_argument("--goal", action="append", help="key=bytes, reported when missed")
     ap.add_argument("--forbid-double", action="store_true")
     ap.add_argument("--archive", help="libattsim.a: its references are checked when not --whole-image")
     ap.add_argument("--whole-image", action="store_true", help="check every symbol of the (static) image")
+    ap.add_argument("--config", default="standard", help="configuration the row describes")
+    ap.add_argument("--root", help="call-graph root of the stack figure (default attsim_step_<s>)")
+    ap.add_argument("--state-part", default="simulator", help="size-probe part reported as the state")
     ap.add_argument("--json")
     args = ap.parse_args()
     if args.table:

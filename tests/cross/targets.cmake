@@ -10,6 +10,8 @@
 #   ATTSIM_CROSS_GOAL_<s>       "key=bytes;..." the product's goals, reported as met or not met
 #   ATTSIM_CROSS_PAINTED_LIMIT  [bytes] enforced on the stack the image measures by painting (bare metal)
 #   ATTSIM_CROSS_PAINTED_GOAL   [bytes] reported against that measurement
+#   ATTSIM_CROSS_IGRF_BUDGET_<s> "key=bytes;..." enforced on the IGRF configuration's program (attsim_igrf_<s>:
+#                               the IGRF-14 C API, degree 13; stack = attsim_igrf_field_<s>'s call graph)
 #   ATTSIM_CROSS_PASSIVE_BUDGET_<s>  "key=bytes;..." enforced on the passive-magnetic program (row "rods")
 # Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
 # the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
@@ -24,6 +26,8 @@ set(ATTSIM_CROSS_GOAL_float "")
 set(ATTSIM_CROSS_GOAL_double "")
 set(ATTSIM_CROSS_PAINTED_LIMIT "")
 set(ATTSIM_CROSS_PAINTED_GOAL "")
+set(ATTSIM_CROSS_IGRF_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_IGRF_BUDGET_double "data=0;bss=0")
 set(ATTSIM_CROSS_PASSIVE_BUDGET_float "data=0;bss=0")
 set(ATTSIM_CROSS_PASSIVE_BUDGET_double "data=0;bss=0")
 
@@ -32,12 +36,16 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_BAREMETAL ON)
   set(ATTSIM_CROSS_QEMU_MACHINE mps2-an386)
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
-  # Every goal is met and enforced: text, state, the step's call-graph stack and the painted stack (which
-  # includes libm's sinf/cosf frames on an inclined orbit).
+  # Every goal but text is met and enforced: state, the step's call-graph stack and the painted stack
+  # (which includes libm's sinf/cosf frames on an inclined orbit). Text: the compensated state update,
+  # its norm check and the unit read-out of q take the firmware to 8297 B (docs/integration.md), so the
+  # enforced budget is 8320 B, within the 512 B the product allows above the 8192 B goal.
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
-  set(ATTSIM_CROSS_BUDGET_float "text=8192;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=8320;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
+  # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.
+  set(ATTSIM_CROSS_IGRF_BUDGET_float "text=24576;data=0;bss=0;state=1024;stack=512")
   # The passive-magnetic program (rods, eddy currents; its own row): 12 KiB text, 1 KiB state, 640 B stack.
   set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1024;stack=640")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")

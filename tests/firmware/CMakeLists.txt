@@ -13,6 +13,7 @@ set(firmware_tests
   torques/hysteresis_rods_test
   dynamics/jacobi_integral_test
   integrators/rk4_order_test
+  integrators/compensated_sum_test
   sim/simulator_params_test
   sim/simulator_step_test
   sim/invariants_test
@@ -25,6 +26,11 @@ foreach(t IN LISTS firmware_tests)
   attsim_add_test(${name} ${t}.cpp)
 endforeach()
 
+# IGRF: the suite reads the data file itself (firmware/data/igrf14coeffs.txt).
+attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
+target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
+target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The no-heap proof replaces the allocator in its own executable.
 attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
 
@@ -34,6 +40,26 @@ target_link_libraries(firmware_c_api_c_program PRIVATE attsim::firmware m)
 target_compile_options(firmware_c_api_c_program PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror)
 set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
+# The parameter struct's layout against the published one, from C.
+add_executable(firmware_c_api_layout_check c_api/layout_check.c)
+target_link_libraries(firmware_c_api_layout_check PRIVATE attsim::firmware)
+target_compile_options(firmware_c_api_layout_check PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror)
+add_test(NAME firmware_c_api_layout_check COMMAND firmware_c_api_layout_check)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
 attsim_add_test(firmware_c_api_passive_c_api_test c_api/passive_c_api_test.cpp)
+attsim_add_test(firmware_c_api_storage_test c_api/storage_test.cpp)
+attsim_add_test(firmware_c_api_igrf_c_api_test c_api/igrf_c_api_test.cpp)
+
+# The firmware headers refuse the flags that delete the finiteness guards and the compensated update
+# (core/fp_model.hpp): each test builds an object with the flag and passes only on the header's #error.
+foreach(flag fast-math finite-math-only)
+  string(REPLACE "-" "_" id ${flag})
+  add_library(firmware_refuses_${id} OBJECT EXCLUDE_FROM_ALL core/refuses_fast_math.cpp)
+  target_link_libraries(firmware_refuses_${id} PRIVATE attsim::firmware)
+  target_compile_options(firmware_refuses_${id} PRIVATE -f${flag})
+  add_test(NAME firmware_core_refuses_${id}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target firmware_refuses_${id})
+  set_tests_properties(firmware_core_refuses_${id} PROPERTIES
+    PASS_REGULAR_EXPRESSION "attsim: the firmware must not be compiled with -f${flag}")
+endforeach()
