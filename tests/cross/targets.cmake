@@ -46,8 +46,9 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
   # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.
   set(ATTSIM_CROSS_IGRF_BUDGET_float "text=24576;data=0;bss=0;state=1024;stack=512")
-  # The passive-magnetic program (rods, eddy currents; its own row): 12 KiB text, 1 KiB state, 640 B stack.
-  set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1024;stack=640")
+  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12 KiB text, the state within
+  # its C storage (attsim_passive_sim_f, 1088 B), 704 B stack.
+  set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1088;stack=704")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)
