@@ -68,6 +68,26 @@ void to_models(const typename Api<T>::PassiveParams& c, attsim::HysteresisRods<T
     for (int j = 0; j < 3; ++j) eddy.M(i, j) = c.eddy_tensor[3 * i + j];
 }
 
+// The models of c, validated, then the simulator set up in storage (p is valid). A frame of its own: the
+// rods with their coefficients are the largest local of an init (every frame stays within the targets'
+// -Wstack-usage bound).
+template <typename T>
+[[gnu::noinline]] attsim_status passive_build(typename Api<T>::PassiveStorage* storage,
+                                              const typename Api<T>::PassiveParams& c,
+                                              const attsim::SimulatorParams<T>& p) {
+  attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY> rods;
+  attsim::EddyCurrentDamping<T> eddy;
+  to_models<T>(c, rods, eddy);
+  Status s = rods.validate();
+  if (s != Status::ok || (s = eddy.validate()) != Status::ok) return to_c(s);
+  // Default-initialised in place (no temporary of the slot's size on the stack).
+  PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>;
+  out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
+  out->where = address_tag(storage);
+  out->magic = kPassiveMagic<T>;
+  return ATTSIM_OK;
+}
+
 template <typename T>
 attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typename Api<T>::PassiveParams* c) {
   if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
@@ -75,16 +95,7 @@ attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typen
   Status s = to_params<T>(c->standard, p);
   if (s != Status::ok) return to_c(s);
   if ((s = attsim::validate(p)) != Status::ok) return to_c(s);
-  attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY> rods;
-  attsim::EddyCurrentDamping<T> eddy;
-  to_models<T>(*c, rods, eddy);
-  if ((s = rods.validate()) != Status::ok || (s = eddy.validate()) != Status::ok) return to_c(s);
-  // Default-initialised in place (no temporary of the slot's size on the stack).
-  PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>;
-  out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
-  out->where = address_tag(storage);
-  out->magic = kPassiveMagic<T>;
-  return ATTSIM_OK;
+  return passive_build<T>(storage, *c, p);
 }
 
 // The initialised passive simulator in storage, or null with `status` set.
