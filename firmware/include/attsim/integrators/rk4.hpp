@@ -13,6 +13,8 @@ namespace attsim {
 
 template <typename Vector> class Rk4 {
  public:
+  static constexpr int order = 4;  //!< global order of accuracy
+
   /// dx = x(t + dt) − x(t), the increment (dt/6)(k1 + 2 k2 + 2 k3 + k4) of one step from x(t) for
   /// dx/dt = sys(x, t), as a vector of its own: it is never rounded into x here. dx may not alias x.
   template <typename System, typename T>

@@ -57,7 +57,7 @@ template <typename T> class Simulator {
   /// [-] bound on | |q|² − 1 | of the stored quaternion; past it, step() renormalises q. 2^-10 keeps q
   /// far inside the range where |q|² is accurate, and RK4 on a slow attitude motion drifts |q| by less
   /// than 1e-4 over 10^5 steps, so the renormalisation is rare.
-  static constexpr T renormalise_above = T(1) / T(1024);
+  static constexpr T renormalise_above = T(0.0009765625);  // 2^-10, exact in every scalar
 
   /// Validates p and sets the simulator up; on error the simulator is left as it was.
   Status init(const SimulatorParams<T>& p) noexcept {
