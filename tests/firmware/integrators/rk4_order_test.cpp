@@ -61,10 +61,10 @@ TEST(Rk4Order, ErrorFallsSixteenfoldPerHalvingOfTheStep) {
 }
 
 TEST(Rk4Order, OneStepErrorFallsAsTheStepToThePowerOrderPlusOne) {
-  // A single step's error is of order dt^(p+1) with p = Rk4::order: the declared order is the one
-  // delivered. Measured ratios 31.87, 31.97, 31.99 for dt = 0.5 → 0.0625 s (|ω| dt from 0.27 to 0.034).
+  // A single step's error is of order dt^(p+1) with p = 4, the classical Runge–Kutta order. Measured
+  // ratios 31.87, 31.97, 31.99 for dt = 0.5 → 0.0625 s (|ω| dt from 0.27 to 0.034).
   const SymmetricTop top{0.03, 0.006, Vec3<double>(0.2, -0.1, 0.5)};
-  const double expected = std::pow(2.0, attsim::Rk4<attsim::StateVector<double>>::order + 1);
+  const double expected = std::pow(2.0, 4 + 1);
   double dt = 0.5, previous = 0.0;
   for (int k = 0; k <= 3; ++k, dt /= 2) {
     const double e = error_after(top, dt, 1);
