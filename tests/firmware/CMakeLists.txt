@@ -22,6 +22,11 @@ foreach(t IN LISTS firmware_tests)
   attsim_add_test(${name} ${t}.cpp)
 endforeach()
 
+# IGRF: the suite reads the data file itself (firmware/data/igrf14coeffs.txt).
+attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
+target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
+target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The no-heap proof replaces the allocator in its own executable.
 attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
 
@@ -31,8 +36,15 @@ target_link_libraries(firmware_c_api_c_program PRIVATE attsim::firmware m)
 target_compile_options(firmware_c_api_c_program PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror)
 set_target_properties(firmware_c_api_c_program PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME firmware_c_api_c_program COMMAND firmware_c_api_c_program)
+# The parameter struct's layout against the published one, from C.
+add_executable(firmware_c_api_layout_check c_api/layout_check.c)
+target_link_libraries(firmware_c_api_layout_check PRIVATE attsim::firmware)
+target_compile_options(firmware_c_api_layout_check PRIVATE -std=c99 -Wall -Wextra -Wpedantic -Werror)
+add_test(NAME firmware_c_api_layout_check COMMAND firmware_c_api_layout_check)
 attsim_add_test(firmware_c_api_test c_api/c_api_test.cpp)
 attsim_add_test(firmware_c_api_faults_test c_api/faults_test.cpp)
+attsim_add_test(firmware_c_api_storage_test c_api/storage_test.cpp)
+attsim_add_test(firmware_c_api_igrf_c_api_test c_api/igrf_c_api_test.cpp)
 
 # The firmware headers refuse the flags that delete the finiteness guards and the compensated update
 # (core/fp_model.hpp): each test builds an object with the flag and passes only on the header's #error.
