@@ -35,10 +35,10 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
   # Every goal but text is met and enforced: state, the step's call-graph stack and the painted stack
   # (which includes libm's sinf/cosf frames on an inclined orbit). Text: the compensated state update,
-  # its norm check and the unit read-out of q take the firmware to 8297 B (docs/integration.md), so the
-  # enforced budget is 8320 B, within the 512 B the product allows above the 8192 B goal.
+  # its norm check and the unit read-out of q take the firmware to 8355 B (docs/integration.md, Findings
+  # 6), so the enforced budget is 8384 B, within the 512 B the product allows above the 8192 B goal.
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
-  set(ATTSIM_CROSS_BUDGET_float "text=8320;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=8384;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
   # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.

@@ -100,3 +100,22 @@ TEST(CompensatedSum, RenormalisationKeepsTheStoredNormWithinItsBoundAndTheReadOu
     DOUBLES_EQUAL(1.0, static_cast<double>(sim.q_OB().norm()), 2e-7);
   }
 }
+
+TEST(CompensatedSum, ARenormalisationFarFromUnitNormKeepsTheAttitudeOfTheRk4Step) {
+  // A spin about z at 50 rad/s with dt = 0.1 s: RK4 multiplies (q_w, q_z), as the complex number
+  // q_w + i q_z, by R(iφ) = 1 + iφ − φ²/2 − iφ³/6 + φ⁴/24 with φ = w dt / 2 = 2.5, so |q| halves at every
+  // step (|R| = 0.51) and each step renormalises far from unit norm. The attitude after n steps is the
+  // rotation about z by 2 n arg R(iφ), the method's own closed form.
+  const float w = 50.0f;
+  attsim::SimulatorParams<float> p = slow_spin<float>(w, 0.0L);
+  attsim::Simulator<float> sim;
+  CHECK(sim.init(p) == attsim::Status::ok);
+  const long double phi = static_cast<long double>(w) * static_cast<long double>(p.dt) / 2;
+  const long double half_angle = std::atan2(phi - phi * phi * phi / 6, 1 - phi * phi / 2 + phi * phi * phi * phi / 24);
+  for (int n = 1; n <= 20; ++n) {
+    CHECK(sim.step(1) == attsim::Status::ok);
+    const long double expected = std::remainder(2 * n * half_angle, 2 * 3.14159265358979323846L);
+    const long double got = std::remainder(z_angle<float>(sim.q_OB()), 2 * 3.14159265358979323846L);
+    DOUBLES_EQUAL(static_cast<double>(expected), static_cast<double>(got), 1e-5);
+  }
+}

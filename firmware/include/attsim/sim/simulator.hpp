@@ -13,7 +13,7 @@
 // so the rounding of x + dx is not lost at every step. The stored quaternion is not renormalised at
 // every step (a renormalisation rounds q again, which is exactly what the compensation removes): the
 // direction cosines divide by |q|², so every result is independent of |q|, and q is brought back to
-// unit norm, through the same compensated sum, only when | |q|² − 1 | exceeds renormalise_above.
+// unit norm, with its error term, only when | |q|² − 1 | exceeds renormalise_above.
 // q_OB() reads the quaternion out normalised.
 #pragma once
 
@@ -96,10 +96,13 @@ template <typename T> class Simulator {
       compensated_add(x_, e_, dx);
       const T q_norm2 = x_.template head<4>().squaredNorm();
       if (!(std::fabs(q_norm2 - T(1)) <= renormalise_above)) {
-        // The correction q (1/|q| − 1) goes through the compensated sum too, so the error term is kept.
+        // q and its error term are scaled together, so the compensation is kept; the products' own
+        // rounding (half an ulp) is paid once per renormalisation, which is rare. (Adding the correction
+        // q (1/|q| − 1) through the compensated sum instead cancels q to zero when |q| is far from 1.)
         // Outside the normal range, |q|² is zero or inaccurate: that is a failure below.
-        const T scale = T(1) / std::sqrt(q_norm2) - T(1);
-        for (int j = 0; j < 4; ++j) compensated_add_component(x_(j), e_(j), x_(j) * scale);
+        const T inv = T(1) / std::sqrt(q_norm2);
+        x_.template head<4>() *= inv;
+        e_.template head<4>() *= inv;
       }
       if (!all_finite(x_) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
