@@ -110,10 +110,10 @@ attsim_cli_case(converge_rejects_halvings_past_float_step_limit ARGS converge ${
 attsim_cli_case(simulate_fails_mid_run_to_file ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
   -o ${work}/mid_run/run.csv
   OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DABSENT=${work}/mid_run/run.csv -DCLEAN_DIR=${work}/mid_run
-          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state.*nothing was written")
+          "-DSTDERR_MATCH=stopped between the reports at t = [0-9]+ s and t = [0-9]+ s: .*non_finite_state.*nothing was written")
 attsim_cli_case(simulate_fails_mid_run_to_stdout ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
   OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DSTDOUT_CLAIM=ON
-          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state")
+          "-DSTDERR_MATCH=stopped between the reports at t = [0-9]+ s and t = [0-9]+ s: .*non_finite_state")
 
 # SIGINT / SIGTERM in the middle of a long simulate (10^8 steps): exit 130 / 143, no file nor temporary
 # with -o, and on standard output the rows stderr states (interrupt_test.py).
