@@ -1,8 +1,6 @@
 // simulate_command.cpp — `attsim simulate [SCENARIO] [-o FILE.csv] [--quiet]`: the firmware RK4 run.
 //
-// CSV columns (contract 2): t, qw, qx, qy, qz, alpha_deg, beta_deg, gamma_deg, wx, wy, wz, energy,
-// with q = q_OB, w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty).
-// Numbers carry the run scalar's round-trip precision (9 digits for float, 17 for double).
+// CSV columns (contract 2): cli/trajectory_csv.hpp.
 // With -o the file appears whole or not at all (AtomicFile); on standard output the rows stream as they
 // are computed, and a run that stops early (a firmware error, SIGINT/SIGTERM) says on stderr how many
 // rows, up to which time, it wrote before it exits non-zero.
@@ -12,12 +10,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "attsim/core/constants.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/firmware_run.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/progress_bar.hpp"
+#include "cli/trajectory_csv.hpp"
 #include "status_message.hpp"
 
 namespace attsim::cli {
@@ -28,20 +26,6 @@ struct SimulateOptions {
   std::string output;    //!< CSV path, or "" for stdout
   bool quiet = false;    //!< no progress bar
 };
-
-template <typename T> void write_row(std::FILE* f, const Simulator<T>& sim, int digits) {
-  const double r2d = 180.0 / Constants<double>::pi;
-  const Vec4<T> q = sim.q_OB();
-  const Vec3<T> a = sim.angles();
-  const Vec3<T> w = sim.omega_BN_B();
-  std::fprintf(f, "%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,%.*g,", digits, double(sim.time()), digits,
-               double(q(0)), digits, double(q(1)), digits, double(q(2)), digits, double(q(3)), digits,
-               double(a(0)) * r2d, digits, double(a(1)) * r2d, digits, double(a(2)) * r2d, digits, double(w(0)),
-               digits, double(w(1)), digits, double(w(2)));
-  T e = T(0);
-  if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
-  std::fputc('\n', f);
-}
 
 /// What a run put on standard output so far, said truthfully when it stops early.
 std::string stdout_written(std::uint64_t rows, double last_t) {
@@ -60,15 +44,14 @@ template <typename T> void simulate(const host::Scenario& s, const SimulateOptio
     if (!file.open(o.output)) fail("simulate", file.error());
     out = file.stream();
   }
-  const int digits = sizeof(T) == sizeof(float) ? 9 : 17;
-  std::fputs("t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy\n", out);
+  std::fputs(kTrajectoryHeader, out);
   std::uint64_t rows = 0;
   double last_t = 0;
   ProgressBar bar("simulate", !o.quiet);
   const FirmwareRunStatus r = run_firmware<T>(
       s,
       [&](std::uint64_t, const Simulator<T>& sim) {
-        write_row(out, sim, digits);
+        write_trajectory_row(out, sim);
         ++rows;
         last_t = double(sim.time());
       },
