@@ -22,9 +22,10 @@ namespace {
 
 using L = long double;
 
-constexpr double kArm = 0.1;       //!< [m] l, distance of each point mass from the centre of mass
-constexpr double kRadius = 1.0e3;  //!< [m] R, so l/R = 1e-4
-constexpr double kMu = attsim::test::kOmega0 * attsim::test::kOmega0 * kRadius * kRadius * kRadius;  //!< [m³/s²]
+constexpr L kArm = 0.1L;       //!< [m] l, distance of each point mass from the centre of mass
+constexpr L kRadius = 1.0e3L;  //!< [m] R, so l/R = 1e-4
+constexpr L kOmega0 = static_cast<L>(attsim::test::kOmega0);  //!< [rad/s]
+constexpr L kMu = kOmega0 * kOmega0 * kRadius * kRadius * kRadius;  //!< [m³/s²] μ = ω0² R³
 
 struct PointMassBody {
   L mass[3];  //!< [kg] each of the two points on body axis i
@@ -50,9 +51,10 @@ struct PointMassBody {
   Vec3<double> newton_torque(const Vec3<double>& Z_B) const {
     L M[3] = {0, 0, 0};
     each_point([&](L m, const L* r) {
-      const L rho[3] = {kRadius * Z_B(0) + r[0], kRadius * Z_B(1) + r[1], kRadius * Z_B(2) + r[2]};
+      const L rho[3] = {kRadius * static_cast<L>(Z_B(0)) + r[0], kRadius * static_cast<L>(Z_B(1)) + r[1],
+                        kRadius * static_cast<L>(Z_B(2)) + r[2]};
       const L d = std::sqrt(rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2]);
-      const L k = -static_cast<L>(kMu) * m / (d * d * d);
+      const L k = -kMu * m / (d * d * d);
       const L F[3] = {k * rho[0], k * rho[1], k * rho[2]};
       M[0] += r[1] * F[2] - r[2] * F[1];
       M[1] += r[2] * F[0] - r[0] * F[2];
@@ -64,8 +66,9 @@ struct PointMassBody {
   L newton_energy(const Vec3<double>& Z_B) const {
     L U = 0;
     each_point([&](L m, const L* r) {
-      const L rho[3] = {kRadius * Z_B(0) + r[0], kRadius * Z_B(1) + r[1], kRadius * Z_B(2) + r[2]};
-      U -= static_cast<L>(kMu) * m / std::sqrt(rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2]);
+      const L rho[3] = {kRadius * static_cast<L>(Z_B(0)) + r[0], kRadius * static_cast<L>(Z_B(1)) + r[1],
+                        kRadius * static_cast<L>(Z_B(2)) + r[2]};
+      U -= kMu * m / std::sqrt(rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2]);
     });
     return U;
   }
