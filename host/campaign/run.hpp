@@ -1,6 +1,6 @@
 // run.hpp — one campaign run: the firmware over a scenario, with the run's metrics.
 //
-// The run is the on-board code (Simulator<T>, the scenario rounded once to T), stepped report by
+// The run is the on-board code (the scenario's simulator in T, scenario/scenario_simulator.hpp), stepped report by
 // report (every run.output_every). At each report, time 0 included, the settle tracker takes the angle
 // between the criterion's body axis and its target and |omega_BO_B| (host/analysis/settling.hpp), and
 // the Jacobi integral E is sampled where it is defined. With stop_when_settled the run ends at the
@@ -17,8 +17,8 @@
 #include "analysis/settling.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "campaign/campaign_spec.hpp"
-#include "scenario/params_cast.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/scenario_simulator.hpp"
 
 namespace attsim::campaign {
 
@@ -62,13 +62,13 @@ RunOutcome& firmware_failure(RunOutcome& out, Status s, double t_s);
 /// Steps per Simulator::step call (the firmware's limit per call is larger).
 inline constexpr std::uint64_t kStepsPerCall = 1u << 16;
 
-/// Runs the scenario in scalar T; `stop` (may be null) is polled between reports; sink(sim) sees the
-/// simulator at every report, time 0 included.
-template <typename T, typename Sink>
-RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
+/// run_scenario_as on a given simulator type Sim.
+template <typename Sim, typename Sink>
+RunOutcome run_scenario_with(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
+  using T = typename Sim::ModelSetType::Scalar;
   RunOutcome out;
-  Simulator<T> sim;
-  const Status init = sim.init(host::params_cast<T>(s.params));
+  Sim sim;
+  const Status init = host::init_from(sim, s);
   if (init != Status::ok) return firmware_failure(out, init, 0.0);
   const host::SettleCriterion criterion = settle_criterion(settle, s.params);
   host::SettleTracker tracker(criterion);
@@ -76,7 +76,7 @@ RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, co
   const std::uint64_t per = host::steps_per_output(s);
   const std::uint64_t reports = host::total_steps(s) / per;
   for (std::uint64_t k = 0;; ++k) {
-    sink(static_cast<const Simulator<T>&>(sim));
+    sink(static_cast<const Sim&>(sim));
     tracker.add(double(sim.time()), host::settle_angle_rad(criterion, sim), host::relative_rate_norm(sim));
     T e = T(0);
     const bool defined = sim.energy(e) == Status::ok;
@@ -97,6 +97,14 @@ RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, co
   out.settle = tracker.metrics();
   out.energy_drift = energy.drift();
   return out;
+}
+
+/// Runs the scenario in scalar T on its simulator (scenario/scenario_simulator.hpp); `stop` (may be null)
+/// is polled between reports; sink(sim) sees the simulator at every report, time 0 included.
+template <typename T, typename Sink>
+RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
+  if (s.passive.any()) return run_scenario_with<host::PassiveSimulator<T>>(s, settle, stop, sink);
+  return run_scenario_with<Simulator<T>>(s, settle, stop, sink);
 }
 
 /// run_scenario_as in the scenario's scalar, without a sink.

@@ -1,12 +1,11 @@
 // firmware_run.hpp — the firmware's RK4 simulator run over a scenario, reporting at every output time.
 //
 // The run is the on-board code exactly: Simulator<T> with the scenario's parameters rounded once to T
-// (params_cast), stepped in blocks of steps_per_output(s) steps; a scenario with hysteresis rods or eddy
-// currents runs the passive-magnetic set, Simulator<T, PassiveMagneticModels<T, 8>> (the C API's
-// attsim_passive_sim_*), any other the standard set. The sink, which must accept either simulator
-// (a generic lambda), sees it at report k = 0, 1, …, n (time k · output_every; the simulator's own clock
-// is t0 + ticks·dt in T). Between calls to step() the run polls interrupt_signal() and stops,
-// reporting it, when a signal asked it to.
+// (params_cast), stepped in blocks of steps_per_output(s) steps; the scenario's simulator is
+// scenario/scenario_simulator.hpp's (the passive-magnetic set when it has rods or eddy currents). The sink,
+// which must accept either simulator (a generic lambda), sees it at report k = 0, 1, …, n (time
+// t0 + k · output_every; the simulator's own clock is t0 + ticks·dt in T). Between calls to step() the
+// run polls interrupt_signal() and stops, reporting it, when a signal asked it to.
 #pragma once
 
 #include <cstdint>
@@ -15,8 +14,8 @@
 
 #include "attsim/sim/simulator.hpp"
 #include "cli/interrupt.hpp"
-#include "scenario/params_cast.hpp"
 #include "scenario/scenario.hpp"
+#include "scenario/scenario_simulator.hpp"
 
 namespace attsim::cli {
 
@@ -30,23 +29,13 @@ struct FirmwareRunStatus {
   bool interrupted = false;    //!< a signal asked to stop (interrupt.hpp); status is then ok
 };
 
-/// The passive-magnetic simulator of a scenario's scalar T.
-template <typename T> using PassiveSimulator = Simulator<T, PassiveMagneticModels<T, host::kMaxRods>>;
-
-/// Initialises sim from s (the passive models only for a PassiveSimulator).
-template <typename T> Status init_from(Simulator<T>& sim, const host::Scenario& s) {
-  return sim.init(host::params_cast<T>(s.params));
-}
-template <typename T> Status init_from(PassiveSimulator<T>& sim, const host::Scenario& s) {
-  return sim.init(host::params_cast<T>(s.params), host::rods_cast<T>(s.passive.rods), host::eddy_cast<T>(s.passive.eddy));
-}
 
 /// run_firmware on a given simulator type Sim.
 template <typename Sim, typename Sink, typename Progress>
 FirmwareRunStatus run_firmware_with(const host::Scenario& s, Sink&& sink, Progress&& progress) {
   Sim sim;
   FirmwareRunStatus r;
-  r.status = init_from(sim, s);
+  r.status = host::init_from(sim, s);
   if (r.status != Status::ok) return r;
   const std::uint64_t per = host::steps_per_output(s);
   const std::uint64_t total = host::total_steps(s);
@@ -89,7 +78,7 @@ FirmwareRunStatus run_firmware_with(const host::Scenario& s, Sink&& sink, Progre
 /// progress(done_steps, total_steps) after each block.
 template <typename T, typename Sink, typename Progress>
 FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& progress) {
-  if (s.passive.any()) return run_firmware_with<PassiveSimulator<T>>(s, sink, progress);
+  if (s.passive.any()) return run_firmware_with<host::PassiveSimulator<T>>(s, sink, progress);
   return run_firmware_with<Simulator<T>>(s, sink, progress);
 }
 

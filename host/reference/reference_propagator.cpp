@@ -45,7 +45,7 @@ static_assert(std::tuple_size<StateR>::value == 20, "propagate_reference's decla
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
   const ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
-  return propagate_reference(model, model.initial_state(p), times, options);
+  return propagate_reference(model, model.initial_state(p), Real(p.t0), times, options);
 }
 
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
@@ -70,31 +70,31 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const Hystere
   }
   StateR s0 = model.initial_state(p);
   model.set_initial_flux(s0, B0, has_B0);
-  return propagate_reference(model, s0, times, options);
+  return propagate_reference(model, s0, Real(p.t0), times, options);
 }
 
-ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const StateR& s0, const std::vector<Real>& times,
-                                 const ReferenceOptions& options) {
+ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const StateR& s0, Real t0,
+                                 const std::vector<Real>& times, const ReferenceOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   ReferenceRun run;
   run.energy_defined = model.jacobi_defined();
   run.n_rods = model.n_rods;
   run.samples.reserve(times.size());
-  StateR s = s0;
+  StateR s = s0;  // the state at t0; the field runs on absolute time
   std::size_t k = 0;
-  // Times at t = 0 are observed from the initial state directly (integrate_times starts there too).
-  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  // Times at t0 are observed from the initial state directly (integrate_times starts there too).
+  for (; k < times.size() && times[k] <= t0; ++k) run.samples.push_back(sample_of(model, s, times[k]));
   if (k < times.size()) {
     std::vector<Real> t_obs;
     t_obs.reserve(times.size() - k + 1);
-    t_obs.push_back(Real(0));
+    t_obs.push_back(t0);
     t_obs.insert(t_obs.end(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
     CountingSystem sys{&model, &run.evaluations};
     Controlled stepper{ErrorChecker(options.tolerance, options.tolerance)};
     bool first = true;
     run.steps = odeint::integrate_times(stepper, sys, s, t_obs.begin(), t_obs.end(), options.initial_step,
                                         [&](const StateR& x, Real t) {
-                                          if (first) {  // the t = 0 entry added above
+                                          if (first) {  // the t0 entry added above
                                             first = false;
                                             return;
                                           }

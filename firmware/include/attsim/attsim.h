@@ -12,77 +12,56 @@
  *   if (attsim_init_d(&sim, &p) != ATTSIM_OK) { ... }
  *   attsim_step_d(&sim, 600);
  *   attsim_get_quaternion_d(&sim, q);
+ *
+ * Storage: pass an attsim_sim_f / attsim_sim_d that is zeroed (static storage is; memset a local or a
+ * struct member) or that a successful attsim_init_* initialised at this address. Zeroed storage is
+ * reported ATTSIM_NOT_INITIALISED by every call but init, and so is a byte copy of an initialised
+ * storage placed elsewhere (initialise each simulator itself); bytes saved from a storage and written
+ * back into that same storage are the simulator they were (a checkpoint: the simulator holds values
+ * only, no pointers). Storage holding arbitrary
+ * bytes (an uninitialised local) is outside this contract: it is reported not initialised except
+ * with a negligible chance that cannot be ruled out. A rejected attsim_init_* leaves the storage as
+ * it was: a simulator initialised before keeps its state and its old parameters, so check the status.
+ *
+ * Threads: one simulator, one caller at a time (no two calls on the same storage may overlap).
+ * Different simulators share nothing and may be used from different threads at once, as may
+ * attsim_params_default_* and attsim_status_name; no function keeps global state.
  */
 #ifndef ATTSIM_ATTSIM_H
 #define ATTSIM_ATTSIM_H
 
 #include <stdint.h>
 
+#include "attsim/core/status_list.h"
+#include "attsim/sim/param_list.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Status codes; the same values as attsim::Status. */
+/* Status codes, ATTSIM_OK = 0 then one per line of attsim/core/status_list.h (the values of
+   attsim::Status). */
+#define ATTSIM_STATUS_ENUMERATOR_(CNAME, name, message) ATTSIM_##CNAME,
 typedef enum attsim_status {
-  ATTSIM_OK = 0,
-  ATTSIM_NON_FINITE_PARAMETER,
-  ATTSIM_NON_POSITIVE_INERTIA,
-  ATTSIM_INERTIA_TRIANGLE_VIOLATED,
-  ATTSIM_INVALID_TIME_STEP,
-  ATTSIM_ORBIT_BELOW_SURFACE,
-  ATTSIM_NON_POSITIVE_GRAVITY_CONSTANT,
-  ATTSIM_NON_POSITIVE_FIELD_RADIUS,
-  ATTSIM_INVALID_INITIAL_QUATERNION,
-  ATTSIM_ZERO_SHELL_AXIS,
-  ATTSIM_ASYMMETRIC_SUSCEPTIBILITY,
-  ATTSIM_NEGATIVE_DRAG_FORCE,
-  ATTSIM_NON_FINITE_STATE,
-  ATTSIM_NULL_ARGUMENT,
-  ATTSIM_NOT_INITIALISED,
-  ATTSIM_SIMULATOR_FAULTED,
-  ATTSIM_STEP_COUNT_TOO_LARGE,
-  ATTSIM_ENERGY_UNDEFINED,
-  ATTSIM_ZERO_ROD_AXIS,
-  ATTSIM_NON_POSITIVE_ROD_VOLUME,
-  ATTSIM_NON_POSITIVE_ROD_COERCIVITY,
-  ATTSIM_NON_POSITIVE_ROD_SATURATION,
-  ATTSIM_INVALID_ROD_REMANENCE,
-  ATTSIM_ROD_FLUX_DENSITY_OUT_OF_RANGE,
-  ATTSIM_TOO_MANY_RODS,
-  ATTSIM_ASYMMETRIC_EDDY_TENSOR,
-  ATTSIM_INDEFINITE_EDDY_TENSOR,
+  ATTSIM_STATUS_LIST(ATTSIM_STATUS_ENUMERATOR_)
   /* Not a status: a negative 32-bit enumerator gives the enum the range of int, so that any int a
      caller passes is a value of the type (attsim_status_name answers "unknown"). */
   ATTSIM_STATUS_INT_RANGE_ = -0x7FFFFFFF - 1
 } attsim_status;
+#undef ATTSIM_STATUS_ENUMERATOR_
 
 /* Lower-case name of a status ("non_positive_inertia"); "unknown" for any other value. */
 const char* attsim_status_name(attsim_status s);
 
+/* One field of the parameter struct. */
+#define ATTSIM_PARAM_FIELD_(type, name, dim, via, member, key, doc) type name dim;
+
 /* Declares the parameter, storage and telemetry types and the functions of one scalar type.
    NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression. */
 #define ATTSIM_DECLARE_C_API(S, T, STORAGE_WORDS)                                                      \
+  /* The parameters, one field per line of attsim/sim/param_list.h (units and meaning there). */      \
   typedef struct attsim_params_##S {                                                                  \
-    T inertia[3];               /* [kg m^2] principal moments A, B, C */                              \
-    T orbit_radius;             /* [m] circular orbit radius */                                       \
-    T inclination;              /* [rad] */                                                           \
-    T arg_latitude0;            /* [rad] argument of latitude at t0 */                                \
-    T mu;                       /* [m^3/s^2] gravitational parameter */                               \
-    T field_equatorial;         /* [T] dipole equatorial surface field B_e */                         \
-    T field_reference_radius;   /* [m] dipole reference radius */                                     \
-    int gravity_gradient_enabled; /* 0 or 1 */                                                        \
-    int magnet_enabled;         /* 0 or 1 */                                                          \
-    T magnet_dipole[3];         /* [A m^2] permanent dipole, body axes */                             \
-    int shell_enabled;          /* 0 or 1: induced magnetization k (B.e) e along shell_axis */       \
-    T shell_k;                  /* [A m^2 / T] */                                                     \
-    T shell_axis[3];            /* [-] any non-zero length */                                         \
-    int aero_enabled;           /* 0 or 1 */                                                          \
-    T drag_force;               /* [N] Q >= 0 */                                                      \
-    T center_of_pressure[3];    /* [m] body axes */                                                   \
-    T q_OB[4];                  /* [-] initial attitude (w, x, y, z); normalised by init */           \
-    T omega_BN_B[3];            /* [rad/s] initial absolute rate, body axes */                        \
-    T dt;                       /* [s] step */                                                        \
-    T t0;                       /* [s] initial time */                                                \
+    ATTSIM_PARAM_LIST(ATTSIM_PARAM_FIELD_, T)                                                         \
   } attsim_params_##S;                                                                                \
   /* Opaque simulator storage; declare it anywhere (static, stack, struct member). */                \
   typedef struct attsim_sim_##S {                                                                     \
@@ -116,6 +95,7 @@ ATTSIM_DECLARE_C_API(f, float, 48)
 ATTSIM_DECLARE_C_API(d, double, 80)
 
 #undef ATTSIM_DECLARE_C_API
+#undef ATTSIM_PARAM_FIELD_
 
 /* The passive-magnetic set: the standard torques, hysteresis rods (flux densities integrated with the
    attitude) and eddy-current damping (docs/model.md, docs/integration.md). Its own parameter, storage
@@ -166,8 +146,8 @@ ATTSIM_DECLARE_C_API(d, double, 80)
   attsim_status attsim_passive_get_rods_##S(const attsim_passive_sim_##S* sim, T B[ATTSIM_ROD_CAPACITY], \
                                             uint32_t* held);
 
-ATTSIM_DECLARE_PASSIVE_C_API(f, float, 128)
-ATTSIM_DECLARE_PASSIVE_C_API(d, double, 256)
+ATTSIM_DECLARE_PASSIVE_C_API(f, float, 136)
+ATTSIM_DECLARE_PASSIVE_C_API(d, double, 264)
 
 #undef ATTSIM_DECLARE_PASSIVE_C_API
 /* NOLINTEND(bugprone-macro-parentheses) */

@@ -98,7 +98,8 @@ void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionP
   if (!r.ok()) fail(kVerb, "run " + std::to_string(k) + " is invalid: " + r.error);
   AtomicFile file;
   if (!file.open(o.output)) fail(kVerb, file.error());
-  std::fputs(kTrajectoryHeader, file.stream());
+  const host::Scenario& sc = *r.scenario;
+  write_trajectory_header(file.stream(), sc.passive.rods.enabled ? sc.passive.rods.count : 0);
   auto sink = [&](const auto& sim) { write_trajectory_row(file.stream(), sim); };
   const RunOutcome out = r.scenario->run.scalar == host::Scalar::float32
                              ? run_scenario_as<float>(*r.scenario, spec.settle, nullptr, sink)

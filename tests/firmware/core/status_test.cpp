@@ -1,9 +1,12 @@
 // status_test.cpp — every status: its value in the C and C++ enums, its name, and the name back to the value.
+// This program uses the passive-magnetic models (HysteresisRods::validate in the group's setup), so it links
+// their statuses' names too (core/status.hpp).
 #include <cctype>
 #include <cstring>
 
 #include "attsim/core/status.hpp"
 #include "attsim/attsim.h"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -36,6 +39,7 @@ const Code kCodes[] = {
     {ATTSIM_SIMULATOR_FAULTED, attsim::Status::simulator_faulted, "simulator_faulted"},
     {ATTSIM_STEP_COUNT_TOO_LARGE, attsim::Status::step_count_too_large, "step_count_too_large"},
     {ATTSIM_ENERGY_UNDEFINED, attsim::Status::energy_undefined, "energy_undefined"},
+    {ATTSIM_EPOCH_OUT_OF_RANGE, attsim::Status::epoch_out_of_range, "epoch_out_of_range"},
     {ATTSIM_ZERO_ROD_AXIS, attsim::Status::zero_rod_axis, "zero_rod_axis"},
     {ATTSIM_NON_POSITIVE_ROD_VOLUME, attsim::Status::non_positive_rod_volume, "non_positive_rod_volume"},
     {ATTSIM_NON_POSITIVE_ROD_COERCIVITY, attsim::Status::non_positive_rod_coercivity, "non_positive_rod_coercivity"},
@@ -56,7 +60,9 @@ int value_named(const char* name) {
 
 }  // namespace
 
-TEST_GROUP(Status){};
+TEST_GROUP(Status) {
+  void setup() override { CHECK(attsim::HysteresisRods<double>{}.validate() == attsim::Status::ok); }
+};
 
 TEST(Status, EveryPublishedCodeHasItsValueAndNameInBothLanguages) {
   CHECK(attsim::status_count >= static_cast<int>(sizeof(kCodes) / sizeof(kCodes[0])));

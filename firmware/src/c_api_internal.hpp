@@ -1,0 +1,174 @@
+// c_api_internal.hpp — what the C API's translation units share (c_api.cpp: the standard set;
+// c_api_passive.cpp: the passive-magnetic set): the scalar-to-C-type map, the storage header, the
+// parameter conversions. Not installed; not part of the API. See c_api.cpp for the storage layout.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <new>
+#include <type_traits>
+
+#include "attsim/attsim.h"
+#include "attsim/sim/simulator.hpp"
+
+namespace attsim::c_api {
+
+using attsim::Status;
+
+// The header comes first: ready() reads it from the first bytes of the storage.
+template <typename T> struct Slot {
+  std::uint32_t magic;   //!< kMagic<T> once initialised
+  std::uint32_t where;   //!< address_tag of the storage it was initialised in
+  attsim::Simulator<T> sim;
+};
+
+// "ATSF" / "ATSD" in memory order on a little-endian target.
+template <typename T> constexpr std::uint32_t kMagic = std::is_same<T, float>::value ? 0x46535441u : 0x44535441u;
+
+// The storage's address folded to 32 bits.
+inline std::uint32_t address_tag(const void* storage) {
+  const auto a = static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(storage));
+  return static_cast<std::uint32_t>(a ^ (a >> 32));
+}
+
+
+template <typename T> struct Api;  // maps a scalar to its C types
+template <> struct Api<float> {
+  using Params = attsim_params_f;
+  using Storage = attsim_sim_f;
+  using Torques = attsim_torques_f;
+  using PassiveParams = attsim_passive_params_f;
+  using PassiveStorage = attsim_passive_sim_f;
+  using PassiveTorques = attsim_passive_torques_f;
+  using Rod = attsim_rod_f;
+};
+template <> struct Api<double> {
+  using Params = attsim_params_d;
+  using Storage = attsim_sim_d;
+  using Torques = attsim_torques_d;
+  using PassiveParams = attsim_passive_params_d;
+  using PassiveStorage = attsim_passive_sim_d;
+  using PassiveTorques = attsim_passive_torques_d;
+  using Rod = attsim_rod_d;
+};
+
+static_assert(sizeof(Slot<float>) <= sizeof(attsim_sim_f), "attsim_sim_f storage too small");
+static_assert(sizeof(Slot<double>) <= sizeof(attsim_sim_d), "attsim_sim_d storage too small");
+static_assert(alignof(Slot<float>) <= alignof(attsim_sim_f), "attsim_sim_f storage under-aligned");
+static_assert(alignof(Slot<double>) <= alignof(attsim_sim_d), "attsim_sim_d storage under-aligned");
+
+inline attsim_status to_c(Status s) { return static_cast<attsim_status>(s); }
+
+template <typename T> void copy3(const attsim::Vec3<T>& v, T out[3]) {
+  for (int i = 0; i < 3; ++i) out[i] = v(i);
+}
+template <typename T> attsim::Vec3<T> vec3(const T in[3]) { return attsim::Vec3<T>(in[0], in[1], in[2]); }
+
+// One field between the C struct and SimulatorParams: a value, a 0/1 switch, or a vector.
+template <typename T> void from_c(T& out, const T& in) { out = in; }
+inline void from_c(bool& out, int in) { out = in != 0; }
+template <typename T, std::size_t N, typename Vec> void from_c(Vec& out, const T (&in)[N]) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out(static_cast<Eigen::Index>(i)) = in[i];
+}
+template <typename T> void to_c(T& out, const T& in) { out = in; }
+inline void to_c(int& out, bool in) { out = in ? 1 : 0; }
+template <typename T, std::size_t N, typename Vec> void to_c(T (&out)[N], const Vec& in) {
+  static_assert(Vec::RowsAtCompileTime == static_cast<int>(N), "vector field of another length");
+  for (std::size_t i = 0; i < N; ++i) out[i] = in(static_cast<Eigen::Index>(i));
+}
+
+// The COPY fields of attsim/sim/param_list.h, converted one to one; the SHELL ones are below.
+#define ATTSIM_COPY_IF_COPY(...) __VA_ARGS__
+#define ATTSIM_COPY_IF_SHELL(...)
+#define ATTSIM_DEFAULT_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(to_c(p->name, d.member);)
+#define ATTSIM_FROM_C_FIELD(type, name, dim, via, member, key, doc) ATTSIM_COPY_IF_##via(from_c(p.member, c.name);)
+
+template <typename T> attsim_status params_default(typename Api<T>::Params* p) {
+  if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
+  const attsim::SimulatorParams<T> d;
+  ATTSIM_PARAM_LIST(ATTSIM_DEFAULT_FIELD, T)
+  // The shell's (k, axis) form: no induced magnetization, along body z.
+  p->shell_k = T(0);
+  for (int i = 0; i < 3; ++i) p->shell_axis[i] = i == 2 ? T(1) : T(0);
+  return ATTSIM_OK;
+}
+
+template <typename T>
+Status to_params(const typename Api<T>::Params& c, attsim::SimulatorParams<T>& p) {
+  ATTSIM_PARAM_LIST(ATTSIM_FROM_C_FIELD, T)
+  if (p.shell.enabled) {
+    const Status s = attsim::make_shell<T>(c.shell_k, vec3<T>(c.shell_axis), p.shell);
+    if (s != Status::ok) return s;
+  }
+  return Status::ok;
+}
+
+#undef ATTSIM_FROM_C_FIELD
+#undef ATTSIM_DEFAULT_FIELD
+#undef ATTSIM_COPY_IF_SHELL
+#undef ATTSIM_COPY_IF_COPY
+
+template <typename T> attsim_status init(typename Api<T>::Storage* storage, const typename Api<T>::Params* c) {
+  if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
+  attsim::SimulatorParams<T> p;
+  Status s = to_params<T>(*c, p);
+  if (s != Status::ok) return to_c(s);
+  s = attsim::validate(p);  // validated before the storage is touched, so a rejected init keeps it
+  if (s != Status::ok) return to_c(s);
+  Slot<T>* out = new (&storage->opaque) Slot<T>{};
+  out->sim.init(p);  // cannot fail: p is valid
+  out->where = address_tag(storage);
+  out->magic = kMagic<T>;
+  return ATTSIM_OK;
+}
+
+// Whether the storage holds a simulator initialised there with this magic: null_argument,
+// not_initialised or ok. One out-of-line function for every call of both scalars (flash).
+[[gnu::noinline]] inline attsim_status header_status(const void* storage, std::uint32_t magic) {
+  if (storage == nullptr) return ATTSIM_NULL_ARGUMENT;
+  std::uint32_t header[2];
+  std::memcpy(header, storage, sizeof header);
+  return header[0] == magic && header[1] == address_tag(storage) ? ATTSIM_OK : ATTSIM_NOT_INITIALISED;
+}
+
+// The initialised simulator in storage, or null with `status` set.
+template <typename T, typename Storage> auto ready(Storage* storage, attsim_status& status) {
+  using SlotT = std::conditional_t<std::is_const<Storage>::value, const Slot<T>, Slot<T>>;
+  status = header_status(storage, kMagic<T>);
+  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
+  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
+}
+
+template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
+  attsim_status st;
+  Slot<T>* s = ready<T>(storage, st);
+  return s == nullptr ? st : to_c(s->sim.step(n));
+}
+
+// Calls f(sim) on an initialised simulator after checking the output pointer.
+template <typename T, typename Out, typename F>
+attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
+  attsim_status st;
+  const Slot<T>* s = ready<T>(storage, st);
+  if (s == nullptr) return st;
+  if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
+  return f(s->sim);
+}
+
+
+// The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
+template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
+  for (const attsim::Vec3<T>& v : tt.each)
+    if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;
+  if (!attsim::all_finite(tt.total)) return ATTSIM_NON_FINITE_STATE;
+  copy3<T>(tt.template of<attsim::GravityGradient<T>>(), out.gravity_gradient);
+  copy3<T>(tt.template of<attsim::PermanentDipole<T>>(), out.magnet);
+  copy3<T>(tt.template of<attsim::InducedMagnetization<T>>(), out.shell);
+  copy3<T>(tt.template of<attsim::AerodynamicDrag<T>>(), out.aero);
+  copy3<T>(tt.total, out.total);
+  return ATTSIM_OK;
+}
+
+}  // namespace attsim::c_api
