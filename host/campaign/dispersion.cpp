@@ -16,34 +16,35 @@ constexpr double kDeg = Constants<double>::pi / 180.0;
 
 /// The node at path p under root, or nullptr; `why` says where the walk stopped.
 const toml::node* find_node(const toml::table& root, const KeyPath& p, std::string& why) {
-  const toml::node* n = nullptr;
-  const toml::table* t = &root;
+  const toml::node* n = &root;
   std::string walked;
-  for (std::size_t i = 0; i < p.tables.size(); ++i) {
-    walked += (i ? "." : "") + p.tables[i];
-    if (!t) {
-      why = "'" + walked + "' is under a value, not a table";
-      return nullptr;
+  for (const KeyPath::Step& step : p.steps) {
+    if (!step.key.empty()) {
+      walked += (walked.empty() ? "" : ".") + step.key;
+      const toml::table* t = n->as_table();
+      if (!t) {
+        why = "'" + walked + "' is under a value, not a table";
+        return nullptr;
+      }
+      n = t->get(step.key);
+      if (!n) {
+        why = "'" + walked + "' is not in the base scenario (write it there to disperse it)";
+        return nullptr;
+      }
+      continue;
     }
-    n = t->get(p.tables[i]);
-    if (!n) {
-      why = "'" + walked + "' is not in the base scenario (write it there to disperse it)";
-      return nullptr;
-    }
-    t = n->as_table();
-  }
-  for (std::size_t idx : p.indices) {
     const toml::array* a = n->as_array();
     if (!a) {
       why = "'" + walked + "' is not an array";
       return nullptr;
     }
-    if (idx >= a->size()) {
-      why = "index " + std::to_string(idx) + " is beyond '" + walked + "' (" + std::to_string(a->size()) + " elements)";
+    if (step.index >= a->size()) {
+      why = "index " + std::to_string(step.index) + " is beyond '" + walked + "' (" + std::to_string(a->size()) +
+            " elements)";
       return nullptr;
     }
-    walked += "[" + std::to_string(idx) + "]";
-    n = a->get(idx);
+    walked += "[" + std::to_string(step.index) + "]";
+    n = a->get(step.index);
   }
   return n;
 }
@@ -54,30 +55,28 @@ double number_of(const toml::node& n) {
 
 /// Sets the number (or array) at path p under root, which find_node has found before.
 template <typename V> void set_node(toml::table& root, const KeyPath& p, V&& value) {
-  toml::table* t = &root;
-  for (std::size_t i = 0; t && i + 1 < p.tables.size(); ++i) {
-    toml::node* n = t->get(p.tables[i]);
-    t = n ? n->as_table() : nullptr;
+  toml::node* n = &root;
+  for (std::size_t i = 0; n && i + 1 < p.steps.size(); ++i) {
+    const KeyPath::Step& step = p.steps[i];
+    if (!step.key.empty()) {
+      toml::table* t = n->as_table();
+      n = t ? t->get(step.key) : nullptr;
+    } else {
+      toml::array* a = n->as_array();
+      n = a ? a->get(step.index) : nullptr;
+    }
   }
-  if (!t) return;
-  const std::string& last = p.tables.back();
-  if (p.indices.empty()) {
-    t->insert_or_assign(last, std::forward<V>(value));
-    return;
-  }
-  toml::node* n = t->get(last);
-  toml::array* a = n ? n->as_array() : nullptr;
-  for (std::size_t k = 0; a && k + 1 < p.indices.size(); ++k) {
-    toml::node* e = a->get(p.indices[k]);
-    a = e ? e->as_array() : nullptr;
-  }
-  if (a && p.indices.back() < a->size()) {
-    a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(p.indices.back()), std::forward<V>(value));
+  if (!n || p.steps.empty()) return;
+  const KeyPath::Step& last = p.steps.back();
+  if (!last.key.empty()) {
+    if (toml::table* t = n->as_table()) t->insert_or_assign(last.key, std::forward<V>(value));
+  } else if (toml::array* a = n->as_array(); a && last.index < a->size()) {
+    a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(last.index), std::forward<V>(value));
   }
 }
 
 bool overlaps(const std::string& a, const std::string& b) {
-  auto under = [](const std::string& x, const std::string& y) { return x.size() > y.size() && x.compare(0, y.size(), y) == 0 && x[y.size()] == '['; };
+  auto under = [](const std::string& x, const std::string& y) { return x.size() > y.size() && x.compare(0, y.size(), y) == 0 && (x[y.size()] == '[' || x[y.size()] == '.'); };
   return a == b || under(a, b) || under(b, a);
 }
 
@@ -96,14 +95,14 @@ std::optional<KeyPath> parse_key_path(const std::string& key) {
   while (i < n) {
     std::size_t j = i;
     while (j < n && key[j] != '.' && key[j] != '[') ++j;
-    if (j == i || !p.indices.empty()) return std::nullopt;  // empty name, or a name after an index
-    p.tables.push_back(key.substr(i, j - i));
+    if (j == i) return std::nullopt;  // an empty key
+    p.steps.push_back({key.substr(i, j - i), 0});
     while (j < n && key[j] == '[') {
       std::size_t k = j + 1;
       std::size_t idx = 0;
       while (k < n && key[k] >= '0' && key[k] <= '9' && k - j <= 6) idx = idx * 10 + std::size_t(key[k++] - '0');
       if (k == j + 1 || k >= n || key[k] != ']') return std::nullopt;
-      p.indices.push_back(idx);
+      p.steps.push_back({std::string(), idx});
       j = k + 1;
     }
     if (j < n) {
@@ -112,7 +111,7 @@ std::optional<KeyPath> parse_key_path(const std::string& key) {
     }
     i = j;
   }
-  if (p.tables.empty()) return std::nullopt;
+  if (p.steps.empty()) return std::nullopt;
   return p;
 }
 

@@ -24,13 +24,17 @@
 
 namespace attsim::campaign {
 
-/// A scenario path: table names, then array indices of the last one ("satellite.inertia[0]").
+/// A scenario path: table keys and array indices in the order walked ("satellite.inertia[0]",
+/// "torques.hysteresis_rod[1].volume").
 struct KeyPath {
-  std::vector<std::string> tables;   //!< e.g. {"satellite", "inertia"}
-  std::vector<std::size_t> indices;  //!< e.g. {0}
+  struct Step {
+    std::string key;        //!< a table's key, empty for an index
+    std::size_t index = 0;  //!< an array's element, when key is empty
+  };
+  std::vector<Step> steps;  //!< e.g. {"satellite"}, {"inertia"}, {"", 0}
 };
 
-/// Parses "a.b.c[i][j]"; nullopt when malformed.
+/// Parses "a.b[i][j].c…" (a key first; an index follows a key or an index); nullopt when malformed.
 std::optional<KeyPath> parse_key_path(const std::string& key);
 
 /// The dispersions of a campaign bound to its base scenario.

@@ -3,7 +3,7 @@
 
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
-Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, invalid_runs, bad_file (with
+Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rods, invalid_runs, bad_file (with
 --file), help. Every comparison of summary.csv is byte for byte against a --threads 1 run of the same
 campaign made by the case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
 """
@@ -222,6 +222,33 @@ def case_rerun(args):
         angle = quaternion_angle_to_radial_deg(*(float(last[c]) for c in ["qw", "qx", "qy", "qz"]))
         check(abs(angle - float(r["final_angle_deg"])) < 1e-9, f"run {r['index']}: final angle {r['final_angle_deg']} vs {angle} from the CSV")
         check(float(last["t"]) == 600.0, "stop_when_settled = false runs to the end")
+
+
+def case_rods(args):
+    # A rod's dispersed volume and coercivity reach the passive-magnetic run: the rerun's trajectory (with
+    # the rods' flux columns) is `attsim simulate` of the base with the drawn values written in by this test.
+    out = fresh(os.path.join(args.work, "rods"))
+    campaign(args, "rods.toml", out)
+    table = rows(os.path.join(out, "summary.csv"))
+    check(len(table) == 6 and all(r["status"] == "ok" for r in table), "six rod runs, all ok")
+    base = read(os.path.join(args.src, "rods_base.toml"))
+    for r in table[:2]:
+        k = r["index"]
+        traj = os.path.join(out, f"run{k}.csv")
+        run(args, [args.attsim, "campaign", os.path.join(args.src, "rods.toml"), "--rerun", k, "-o", traj])
+        head, rest = base.rsplit("[[torques.hysteresis_rod]]", 1)
+        rest = re.sub(r"(?m)^volume = .*$", "volume = " + r["torques.hysteresis_rod[1].volume"], rest)
+        rest = re.sub(r"(?m)^coercivity = .*$", "coercivity = " + r["torques.hysteresis_rod[1].coercivity"], rest)
+        scenario = os.path.join(out, f"run{k}.toml")
+        with open(scenario, "w") as f:
+            f.write(head + "[[torques.hysteresis_rod]]" + rest)
+        sim = os.path.join(out, f"sim{k}.csv")
+        run(args, [args.attsim, "simulate", scenario, "-o", sim, "-q"])
+        lines = read(traj).splitlines()
+        check(lines[0].endswith(",energy,rod1_B,rod2_B"), "the rerun's trajectory carries the rods' flux densities")
+        check(len(lines) == 8 and lines == read(sim).splitlines(),
+              f"run {k}: the rerun's trajectory is not the simulation of the drawn rod")
+        check(float(rows(traj)[-1]["rod2_B"]) != 0.0, f"run {k}: the second rod's flux moved")
 
 
 def case_invalid_runs(args):

@@ -13,12 +13,12 @@ using namespace attsim::campaign;
 
 namespace {
 
-DispersionPlan plan_of(const std::string& dispersions) {
+DispersionPlan plan_of(const std::string& dispersions, const std::string& base = "base.toml") {
   const std::string dir = ATTSIM_CAMPAIGN_TEST_DIR;
-  const CampaignLoad load =
-      parse_campaign("[campaign]\nscenario = \"base.toml\"\nruns = 10\nseed = 3\n" + dispersions, dir + "/t.toml");
+  const CampaignLoad load = parse_campaign(
+      "[campaign]\nscenario = \"" + base + "\"\nruns = 10\nseed = 3\n" + dispersions, dir + "/t.toml");
   if (!load.ok()) FAIL(load.error.c_str());
-  std::ifstream in(dir + "/base.toml");
+  std::ifstream in(dir + "/" + base);
   std::ostringstream b;
   b << in.rdbuf();
   std::string error;
@@ -65,14 +65,32 @@ TEST(CampaignDispersion, ARefusedDrawIsTheLoadersErrorNamingTheKey) {
   STRCMP_EQUAL("satellite.inertia", r.key.c_str());
 }
 
+TEST(CampaignDispersion, ARodsVolumeIsSetInThatRodOnly) {
+  const DispersionPlan p = plan_of(
+      "[[dispersion]]\nkey = \"torques.hysteresis_rod[1].volume\"\ndistribution = \"uniform\"\nlow = 1e-7\nhigh = 2e-7\n",
+      "rods_base.toml");
+  const std::vector<double> d = p.draw(6);
+  const attsim::host::LoadResult r = p.scenario(d, "run 6");
+  CHECK_TRUE(r.ok());
+  CHECK_EQUAL(2, r.scenario->passive.rods.count);
+  CHECK_EQUAL(d[0], r.scenario->passive.rods.rods[1].volume);
+  CHECK_EQUAL(2.9845e-7, r.scenario->passive.rods.rods[0].volume);
+}
+
 TEST(CampaignDispersion, KeyPathsParse) {
   const auto k = parse_key_path("torques.shell.susceptibility[1][2]");
   CHECK_TRUE(k.has_value());
-  CHECK_EQUAL(3u, k->tables.size());
-  CHECK_EQUAL(2u, k->indices.size());
-  CHECK_EQUAL(2u, k->indices[1]);
+  CHECK_EQUAL(5u, k->steps.size());
+  STRCMP_EQUAL("susceptibility", k->steps[2].key.c_str());
+  CHECK_TRUE(k->steps[4].key.empty());
+  CHECK_EQUAL(2u, k->steps[4].index);
+  const auto rod = parse_key_path("torques.hysteresis_rod[1].volume");
+  CHECK_TRUE(rod.has_value());
+  CHECK_EQUAL(4u, rod->steps.size());
+  CHECK_EQUAL(1u, rod->steps[2].index);
+  STRCMP_EQUAL("volume", rod->steps[3].key.c_str());
   CHECK_FALSE(parse_key_path("a..b").has_value());
-  CHECK_FALSE(parse_key_path("a[1].b").has_value());
+  CHECK_FALSE(parse_key_path("[1].b").has_value());
   CHECK_FALSE(parse_key_path("a[x]").has_value());
   CHECK_FALSE(parse_key_path("a.").has_value());
 }
