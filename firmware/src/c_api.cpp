@@ -1,192 +1,38 @@
 // c_api.cpp — the extern "C" API of attsim/attsim.h over attsim::Simulator<T>.
 //
-// The opaque storage holds a Slot: a magic word written by a successful init (so a zeroed or
-// never-initialised struct is reported as not_initialised) and the simulator itself, constructed in
-// place; the passive-magnetic storage holds a PassiveSlot, with a magic word of its own. Nothing here
-// allocates. Compiled twice: as attsim::firmware over the standard models, and with
-// ATTSIM_C_API_CLOSED_LOOP as attsim::firmware_closed_loop over ClosedLoopModels, which adds the command
-// inputs (attsim_set_command_*).
-#include <cstdint>
-#include <new>
+// Compiled twice: as attsim::firmware over the standard models, and with ATTSIM_C_API_CLOSED_LOOP as
+// attsim::firmware_closed_loop over ClosedLoopModels, which adds the command inputs (attsim_set_command_*).
+//
+// The opaque storage holds a Slot: a header written last by a successful init, then the simulator
+// itself, constructed in place. The header is a magic word per scalar (so zeroed storage, garbage, or
+// the other scalar's storage is reported as not_initialised) and the storage's own address folded to
+// 32 bits (so a byte copy of an initialised storage elsewhere is not taken for a simulator). It is read
+// with memcpy, as bytes of the caller's storage, before anything is accessed as a Slot. Nothing here
+// allocates. The passive-magnetic storage (c_api_passive.cpp) has the same header with magic words of
+// its own.
+#include "c_api_internal.hpp"
 
-#include "attsim/attsim.h"
-#include "attsim/sim/simulator.hpp"
+using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
 
+#if defined(ATTSIM_C_API_CLOSED_LOOP)
 namespace {
-
-using attsim::Status;
-
-constexpr std::uint32_t kMagic = 0x41545453u;  // "ATTS"
-
-#if defined(ATTSIM_C_API_CLOSED_LOOP)
-template <typename T> using Sim = attsim::Simulator<T, attsim::ClosedLoopModels<T>>;
-#else
-template <typename T> using Sim = attsim::Simulator<T>;
-#endif
-
-template <typename T> struct Slot {
-  std::uint32_t magic;
-  Sim<T> sim;
-};
-
-constexpr std::uint32_t kPassiveMagic = 0x41545450u;  // "ATTP"
-
-template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
-template <typename T> struct PassiveSlot {
-  std::uint32_t magic;
-  PassiveSim<T> sim;
-};
-
-template <typename T> struct Api;  // maps a scalar to its C types
-template <> struct Api<float> {
-  using Params = attsim_params_f;
-  using Storage = attsim_sim_f;
-  using Torques = attsim_torques_f;
-  using PassiveParams = attsim_passive_params_f;
-  using PassiveStorage = attsim_passive_sim_f;
-  using PassiveTorques = attsim_passive_torques_f;
-  using Rod = attsim_rod_f;
-};
-template <> struct Api<double> {
-  using Params = attsim_params_d;
-  using Storage = attsim_sim_d;
-  using Torques = attsim_torques_d;
-  using PassiveParams = attsim_passive_params_d;
-  using PassiveStorage = attsim_passive_sim_d;
-  using PassiveTorques = attsim_passive_torques_d;
-  using Rod = attsim_rod_d;
-};
-
-static_assert(sizeof(Slot<float>) <= sizeof(attsim_sim_f), "attsim_sim_f storage too small");
-static_assert(sizeof(Slot<double>) <= sizeof(attsim_sim_d), "attsim_sim_d storage too small");
-static_assert(alignof(Slot<float>) <= alignof(attsim_sim_f), "attsim_sim_f storage under-aligned");
-static_assert(alignof(Slot<double>) <= alignof(attsim_sim_d), "attsim_sim_d storage under-aligned");
-static_assert(sizeof(PassiveSlot<float>) <= sizeof(attsim_passive_sim_f), "attsim_passive_sim_f storage too small");
-static_assert(sizeof(PassiveSlot<double>) <= sizeof(attsim_passive_sim_d), "attsim_passive_sim_d storage too small");
-static_assert(alignof(PassiveSlot<float>) <= alignof(attsim_passive_sim_f), "attsim_passive_sim_f under-aligned");
-static_assert(alignof(PassiveSlot<double>) <= alignof(attsim_passive_sim_d), "attsim_passive_sim_d under-aligned");
-
-attsim_status to_c(Status s) { return static_cast<attsim_status>(s); }
-
-template <typename T> Slot<T>* slot(typename Api<T>::Storage* s) { return reinterpret_cast<Slot<T>*>(&s->opaque); }
-template <typename T> const Slot<T>* slot(const typename Api<T>::Storage* s) {
-  return reinterpret_cast<const Slot<T>*>(&s->opaque);
-}
-
-
-template <typename T> void copy3(const attsim::Vec3<T>& v, T out[3]) {
-  for (int i = 0; i < 3; ++i) out[i] = v(i);
-}
-template <typename T> attsim::Vec3<T> vec3(const T in[3]) { return attsim::Vec3<T>(in[0], in[1], in[2]); }
-
-template <typename T> attsim_status params_default(typename Api<T>::Params* p) {
-  if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
-  const attsim::SimulatorParams<T> d;
-  for (int i = 0; i < 3; ++i) {
-    p->inertia[i] = d.inertia(i);
-    p->magnet_dipole[i] = T(0);
-    p->shell_axis[i] = i == 2 ? T(1) : T(0);
-    p->center_of_pressure[i] = T(0);
-    p->omega_BN_B[i] = d.omega_BN_B(i);
-  }
-  p->orbit_radius = d.orbit.radius;
-  p->inclination = d.orbit.inclination;
-  p->arg_latitude0 = d.orbit.arg_latitude0;
-  p->mu = d.orbit.mu;
-  p->field_equatorial = d.field.equatorial;
-  p->field_reference_radius = d.field.reference_radius;
-  p->gravity_gradient_enabled = 1;
-  p->magnet_enabled = 0;
-  p->shell_enabled = 0;
-  p->shell_k = T(0);
-  p->aero_enabled = 0;
-  p->drag_force = T(0);
-  for (int i = 0; i < 4; ++i) p->q_OB[i] = d.q_OB(i);
-  p->dt = d.dt;
-  p->t0 = d.t0;
-  return ATTSIM_OK;
-}
-
-template <typename T>
-Status to_params(const typename Api<T>::Params& c, attsim::SimulatorParams<T>& p) {
-  p.inertia = vec3<T>(c.inertia);
-  p.orbit.radius = c.orbit_radius;
-  p.orbit.inclination = c.inclination;
-  p.orbit.arg_latitude0 = c.arg_latitude0;
-  p.orbit.mu = c.mu;
-  p.field.equatorial = c.field_equatorial;
-  p.field.reference_radius = c.field_reference_radius;
-  p.gravity_gradient.enabled = c.gravity_gradient_enabled != 0;
-  p.magnet.enabled = c.magnet_enabled != 0;
-  p.magnet.m_B = vec3<T>(c.magnet_dipole);
-  if (c.shell_enabled != 0) {
-    const Status s = attsim::make_shell<T>(c.shell_k, vec3<T>(c.shell_axis), p.shell);
-    if (s != Status::ok) return s;
-  }
-  p.aero.enabled = c.aero_enabled != 0;
-  p.aero.force = c.drag_force;
-  p.aero.r_cp_B = vec3<T>(c.center_of_pressure);
-  p.q_OB = attsim::Vec4<T>(c.q_OB[0], c.q_OB[1], c.q_OB[2], c.q_OB[3]);
-  p.omega_BN_B = vec3<T>(c.omega_BN_B);
-  p.dt = c.dt;
-  p.t0 = c.t0;
-  return Status::ok;
-}
-
-template <typename T> attsim_status init(typename Api<T>::Storage* storage, const typename Api<T>::Params* c) {
-  if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
-  attsim::SimulatorParams<T> p;
-  Status s = to_params<T>(*c, p);
-  if (s != Status::ok) return to_c(s);
-  s = attsim::validate(p);  // validated before the storage is touched, so a rejected init keeps it
-  if (s != Status::ok) return to_c(s);
-  Slot<T>* out = new (&storage->opaque) Slot<T>{};
-  out->sim.init(p);  // cannot fail: p is valid
-  out->magic = kMagic;
-  return ATTSIM_OK;
-}
-
-// The initialised simulator in storage, or null with `status` set.
-template <typename Storage, typename SlotT> SlotT* ready(Storage* storage, attsim_status& status) {
-  if (storage == nullptr) {
-    status = ATTSIM_NULL_ARGUMENT;
-    return nullptr;
-  }
-  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
-  if (s->magic != kMagic) {
-    status = ATTSIM_NOT_INITIALISED;
-    return nullptr;
-  }
-  status = ATTSIM_OK;
-  return s;
-}
-
-template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
-  attsim_status st;
-  Slot<T>* s = ready<typename Api<T>::Storage, Slot<T>>(storage, st);
-  return s == nullptr ? st : to_c(s->sim.step(n));
-}
-
-// Calls f(sim) on an initialised simulator after checking the output pointer.
-template <typename T, typename Out, typename F>
-attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
-  attsim_status st;
-  const Slot<T>* s = ready<const typename Api<T>::Storage, const Slot<T>>(storage, st);
-  if (s == nullptr) return st;
-  if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
-  return f(s->sim);
-}
-
-// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
-#if defined(ATTSIM_C_API_CLOSED_LOOP)
 // Calls f(sim, v) on an initialised simulator with the command v read from `in` (checked first).
 template <typename T, typename F> attsim_status command(typename Api<T>::Storage* storage, const T* in, F f) {
   attsim_status st;
-  Slot<T>* s = ready<typename Api<T>::Storage, Slot<T>>(storage, st);
+  Slot<T>* s = ready<T>(storage, st);
   if (s == nullptr) return st;
   if (in == nullptr) return ATTSIM_NULL_ARGUMENT;
   return to_c(f(s->sim, vec3<T>(in)));
 }
+}  // namespace
+#endif
+
+extern "C" {
+
+const char* attsim_status_name(attsim_status s) { return attsim::status_name(static_cast<Status>(s)); }
+
+// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
+#if defined(ATTSIM_C_API_CLOSED_LOOP)
 #define ATTSIM_DEFINE_COMMANDS(S, T)                                                                     \
   attsim_status attsim_set_command_dipole_##S(attsim_sim_##S* sim, const T m_B[3]) {                     \
     return command<T>(sim, m_B, [](Sim<T>& m, const attsim::Vec3<T>& v) { return m.set_command_dipole(v); }); \
@@ -197,125 +43,7 @@ template <typename T, typename F> attsim_status command(typename Api<T>::Storage
 #else
 #define ATTSIM_DEFINE_COMMANDS(S, T)
 #endif
-// NOLINTEND(bugprone-macro-parentheses)
 
-// The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
-template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
-  for (const attsim::Vec3<T>& v : tt.each)
-    if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;
-  if (!attsim::all_finite(tt.total)) return ATTSIM_NON_FINITE_STATE;
-  copy3<T>(tt.template of<attsim::GravityGradient<T>>(), out.gravity_gradient);
-  copy3<T>(tt.template of<attsim::PermanentDipole<T>>(), out.magnet);
-  copy3<T>(tt.template of<attsim::InducedMagnetization<T>>(), out.shell);
-  copy3<T>(tt.template of<attsim::AerodynamicDrag<T>>(), out.aero);
-  copy3<T>(tt.total, out.total);
-  return ATTSIM_OK;
-}
-
-// --- The passive-magnetic set -------------------------------------------------------------------
-
-template <typename T> attsim_status passive_params_default(typename Api<T>::PassiveParams* p) {
-  if (p == nullptr) return ATTSIM_NULL_ARGUMENT;
-  params_default<T>(&p->standard);
-  p->rods_enabled = 0;
-  p->rod_count = 0;
-  for (typename Api<T>::Rod& r : p->rods) {
-    r.axis[0] = T(1);
-    r.axis[1] = r.axis[2] = T(0);
-    r.volume = r.coercivity = r.remanence = r.saturation = T(0);
-    r.has_initial_flux_density = 0;
-    r.initial_flux_density = T(0);
-  }
-  p->eddy_enabled = 0;
-  for (T& m : p->eddy_tensor) m = T(0);
-  return ATTSIM_OK;
-}
-
-template <typename T>
-void to_models(const typename Api<T>::PassiveParams& c, attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>& rods,
-               attsim::EddyCurrentDamping<T>& eddy) {
-  rods.enabled = c.rods_enabled != 0;
-  rods.count = c.rod_count;
-  for (int i = 0; i < ATTSIM_ROD_CAPACITY; ++i) {
-    const typename Api<T>::Rod& r = c.rods[i];
-    attsim::HysteresisRod<T>& m = rods.rods[i];
-    m.axis_B = vec3<T>(r.axis);
-    m.volume = r.volume;
-    m.coercivity = r.coercivity;
-    m.remanence = r.remanence;
-    m.saturation = r.saturation;
-    m.has_initial_flux_density = r.has_initial_flux_density != 0;
-    m.initial_flux_density = r.initial_flux_density;
-  }
-  eddy.enabled = c.eddy_enabled != 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) eddy.M(i, j) = c.eddy_tensor[3 * i + j];
-}
-
-template <typename T>
-attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typename Api<T>::PassiveParams* c) {
-  if (storage == nullptr || c == nullptr) return ATTSIM_NULL_ARGUMENT;
-  attsim::SimulatorParams<T> p;
-  Status s = to_params<T>(c->standard, p);
-  if (s != Status::ok) return to_c(s);
-  if ((s = attsim::validate(p)) != Status::ok) return to_c(s);
-  attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY> rods;
-  attsim::EddyCurrentDamping<T> eddy;
-  to_models<T>(*c, rods, eddy);
-  if ((s = rods.validate()) != Status::ok || (s = eddy.validate()) != Status::ok) return to_c(s);
-  PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>{};
-  out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
-  out->magic = kPassiveMagic;
-  return ATTSIM_OK;
-}
-
-template <typename Storage, typename SlotT> SlotT* passive_ready(Storage* storage, attsim_status& status) {
-  if (storage == nullptr) {
-    status = ATTSIM_NULL_ARGUMENT;
-    return nullptr;
-  }
-  SlotT* s = reinterpret_cast<SlotT*>(&storage->opaque);
-  if (s->magic != kPassiveMagic) {
-    status = ATTSIM_NOT_INITIALISED;
-    return nullptr;
-  }
-  status = ATTSIM_OK;
-  return s;
-}
-
-template <typename T> attsim_status passive_step(typename Api<T>::PassiveStorage* storage, std::uint32_t n) {
-  attsim_status st;
-  PassiveSlot<T>* s = passive_ready<typename Api<T>::PassiveStorage, PassiveSlot<T>>(storage, st);
-  return s == nullptr ? st : to_c(s->sim.step(n));
-}
-
-template <typename T, typename Out, typename F>
-attsim_status passive_read(const typename Api<T>::PassiveStorage* storage, const Out* out, F f) {
-  attsim_status st;
-  const PassiveSlot<T>* s = passive_ready<const typename Api<T>::PassiveStorage, const PassiveSlot<T>>(storage, st);
-  if (s == nullptr) return st;
-  if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
-  return f(s->sim);
-}
-
-template <typename T> attsim_status passive_torques_out(const PassiveSim<T>& m, typename Api<T>::PassiveTorques& out) {
-  const auto tt = m.torques();
-  typename Api<T>::PassiveTorques r;
-  const attsim_status st = torques_out<T>(tt, r.standard);
-  if (st != ATTSIM_OK) return st;
-  copy3<T>(tt.template of<attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>>(), r.rods);
-  copy3<T>(tt.template of<attsim::EddyCurrentDamping<T>>(), r.eddy);
-  out = r;
-  return ATTSIM_OK;
-}
-
-}  // namespace
-
-extern "C" {
-
-const char* attsim_status_name(attsim_status s) { return attsim::status_name(static_cast<Status>(s)); }
-
-// NOLINTBEGIN(bugprone-macro-parentheses): S is a name suffix and T a type, neither an expression.
 #define ATTSIM_DEFINE_C_API(S, T)                                                                        \
   attsim_status attsim_params_default_##S(attsim_params_##S* p) { return params_default<T>(p); }        \
   attsim_status attsim_init_##S(attsim_sim_##S* sim, const attsim_params_##S* p) { return init<T>(sim, p); } \
@@ -349,9 +77,7 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
     return read<T>(sim, energy, [&](const Sim<T>& m) { return to_c(m.energy(*energy)); }); \
   }                                                                                                    \
   attsim_status attsim_get_torques_##S(const attsim_sim_##S* sim, attsim_torques_##S* out) {            \
-    return read<T>(sim, out, [&](const Sim<T>& m) {                                      \
-      return torques_out<T>(m.torques(), *out);                                                        \
-    });                                                                                                \
+    return read<T>(sim, out, [&](const Sim<T>& m) { return torques_out<T>(m.torques(), *out); }); \
   }                                                                                                    \
   attsim_status attsim_get_field_body_##S(const attsim_sim_##S* sim, T B_B[3]) {                        \
     return read<T>(sim, B_B, [&](const Sim<T>& m) {                                                    \
@@ -365,57 +91,6 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
 
 ATTSIM_DEFINE_C_API(f, float)
 ATTSIM_DEFINE_C_API(d, double)
-
-#define ATTSIM_DEFINE_PASSIVE_C_API(S, T)                                                                \
-  attsim_status attsim_passive_params_default_##S(attsim_passive_params_##S* p) { return passive_params_default<T>(p); } \
-  attsim_status attsim_passive_init_##S(attsim_passive_sim_##S* sim, const attsim_passive_params_##S* p) { \
-    return passive_init<T>(sim, p);                                                                    \
-  }                                                                                                    \
-  attsim_status attsim_passive_step_##S(attsim_passive_sim_##S* sim, uint32_t n) { return passive_step<T>(sim, n); } \
-  attsim_status attsim_passive_get_quaternion_##S(const attsim_passive_sim_##S* sim, T q_OB[4]) {       \
-    return passive_read<T>(sim, q_OB, [&](const PassiveSim<T>& m) {                                    \
-      const attsim::Vec4<T> q = m.q_OB();                                                              \
-      for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                      \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_rate_##S(const attsim_passive_sim_##S* sim, T omega_BN_B[3]) {       \
-    return passive_read<T>(sim, omega_BN_B, [&](const PassiveSim<T>& m) {                              \
-      copy3<T>(m.omega_BN_B(), omega_BN_B);                                                            \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_angles_##S(const attsim_passive_sim_##S* sim, T angles[3]) {         \
-    return passive_read<T>(sim, angles, [&](const PassiveSim<T>& m) {                                  \
-      copy3<T>(m.angles(), angles);                                                                    \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_time_##S(const attsim_passive_sim_##S* sim, T* t) {                  \
-    return passive_read<T>(sim, t, [&](const PassiveSim<T>& m) {                                       \
-      *t = m.time();                                                                                   \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_energy_##S(const attsim_passive_sim_##S* sim, T* energy) {           \
-    return passive_read<T>(sim, energy, [&](const PassiveSim<T>& m) { return to_c(m.energy(*energy)); }); \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_torques_##S(const attsim_passive_sim_##S* sim, attsim_passive_torques_##S* out) { \
-    return passive_read<T>(sim, out, [&](const PassiveSim<T>& m) { return passive_torques_out<T>(m, *out); }); \
-  }                                                                                                    \
-  attsim_status attsim_passive_get_rods_##S(const attsim_passive_sim_##S* sim, T B[ATTSIM_ROD_CAPACITY], \
-                                            uint32_t* held) {                                          \
-    return passive_read<T>(sim, B, [&](const PassiveSim<T>& m) {                                       \
-      if (held == nullptr) return ATTSIM_NULL_ARGUMENT;                                                \
-      const T* s = m.template state_of<attsim::HysteresisRods<T, ATTSIM_ROD_CAPACITY>>();               \
-      for (int i = 0; i < ATTSIM_ROD_CAPACITY; ++i) B[i] = s[i];                                       \
-      *held = m.held_mask();                                                                           \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
-  }
-
-ATTSIM_DEFINE_PASSIVE_C_API(f, float)
-ATTSIM_DEFINE_PASSIVE_C_API(d, double)
 // NOLINTEND(bugprone-macro-parentheses)
 
 }  // extern "C"

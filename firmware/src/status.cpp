@@ -1,41 +1,16 @@
 // status.cpp — names of attsim::Status (the English sentences are the host's: host/src/status_message.hpp).
+// The names of the passive-magnetic models' statuses live in status_passive.cpp, which only a program
+// using those models links (their validate() refers to it): status_name finds them through a weak
+// reference, and a program with the standard models alone carries none of their text.
 #include "attsim/core/status.hpp"
 
 namespace attsim {
 
 namespace {
-// Indexed by the Status value; the static_assert below keeps the table and the enum in step.
-constexpr const char* kStatusName[] = {
-    "ok",
-    "non_finite_parameter",
-    "non_positive_inertia",
-    "inertia_triangle_violated",
-    "invalid_time_step",
-    "orbit_below_surface",
-    "non_positive_gravity_constant",
-    "non_positive_field_radius",
-    "invalid_initial_quaternion",
-    "zero_shell_axis",
-    "asymmetric_susceptibility",
-    "negative_drag_force",
-    "non_finite_state",
-    "null_argument",
-    "not_initialised",
-    "simulator_faulted",
-    "step_count_too_large",
-    "energy_undefined",
-    "zero_rod_axis",
-    "non_positive_rod_volume",
-    "non_positive_rod_coercivity",
-    "non_positive_rod_saturation",
-    "invalid_rod_remanence",
-    "rod_flux_density_out_of_range",
-    "too_many_rods",
-    "asymmetric_eddy_tensor",
-    "indefinite_eddy_tensor",
-};
-static_assert(sizeof(kStatusName) / sizeof(kStatusName[0]) == static_cast<unsigned>(status_count),
-              "every Status needs a name");
+#define ATTSIM_STATUS_NAME_(CNAME, name, message) #name,
+// Indexed by the Status value, up to the passive-magnetic ones.
+constexpr const char* kStatusName[] = {ATTSIM_STATUS_LIST_CORE(ATTSIM_STATUS_NAME_)};
+#undef ATTSIM_STATUS_NAME_
 
 bool in_range(Status s) noexcept {
   const int i = static_cast<int>(s);
@@ -44,7 +19,10 @@ bool in_range(Status s) noexcept {
 }  // namespace
 
 const char* status_name(Status s) noexcept {
-  return in_range(s) ? kStatusName[static_cast<int>(s)] : "unknown";
+  if (!in_range(s)) return "unknown";
+  const int i = static_cast<int>(s);
+  if (i < detail::first_passive_status) return kStatusName[i];
+  return &detail::passive_status_name != nullptr ? detail::passive_status_name(s) : "unknown";
 }
 
 }  // namespace attsim

@@ -8,7 +8,8 @@ Steps, each from the build directories make bench prepares:
   2. flops: attsim_bench_flops (the counted operations of one step) and the machine's scalar throughput
      (the scalar/flops benchmark), hence the flop floor [ns] and how far the step is from it;
   3. targets: each bare-metal image under qemu-system-arm with the TCG plugin; instructions per step
-     and per right-hand side, per torque set (deterministic: the same on every run);
+     and per right-hand side, per torque set, and per IGRF-14 field evaluation at degrees 4, 8, 13
+     (deterministic: the same on every run);
   4. work-precision: attsim_bench_work_precision, with the cost of each row from 1 and 3.
 Prints the tables and writes one JSON object. Times are CPU times (the machine may be shared);
 instruction counts do not depend on the load at all.
@@ -18,11 +19,15 @@ import json
 import os
 import platform
 import statistics
+import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
+M4F_IGRF13_FIELD_GOAL = 3000  # issue 15: M4F float, one IGRF-14 evaluation at degree 13, instructions
+IGRF_DEGREES = (4, 8, 13)     # the field cases of the bench image (igrf<N>)
 FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
 
 TARGETS = [  # (key prefix, build dir option, qemu machine, scalar)
@@ -124,6 +129,71 @@ def table(title, header, rows):
         print("  ".join(str(x).rjust(w) if i else str(x).ljust(w) for i, (x, w) in enumerate(zip(r, widths))))
 
 
+def work_precision_rows(rows):
+    """One line per dt: the max errors of double, float with the plain update and float (compensated),
+    with the cost of the double and float runs."""
+    by = {(r["scalar"], r["dt_s"]): r for r in rows}
+    out = []
+    for dt in sorted({r["dt_s"] for r in rows}):
+        d, fp, f = by[("double", dt)], by[("float_plain", dt)], by[("float", dt)]
+        out.append([f"{dt:g}", f"{d['max_angle_error_rad']:.1e}", f"{fp['max_angle_error_rad']:.1e}",
+                    f"{f['max_angle_error_rad']:.1e}", f"{d['steps']:,}", f"{d['host_ms']:.2g} / {f['host_ms']:.2g}",
+                    f"{d['target_instructions']:.2g} / {f['target_instructions']:.2g}"])
+    return out
+
+
+def campaign_bench(host_build, bench_dir, runs):
+    """attsim_bench_campaign over the example campaign, and `mpirun -np 1/2 attsim campaign` when built with MPI."""
+    name = "host/examples/campaign/tumble_campaign.toml"
+    exe = os.path.join(bench_dir, "attsim_bench_campaign")
+    _, b = run_json(lambda out: [exe, name, str(runs), out])
+    o, full = b["overhead"], b["full_runs"]
+    steps = full["steps"]
+    c = {"campaign": name, "runs": runs, "steps_per_run": o["steps_per_run"], "commands": {"bench": f"{exe} {name} {runs} OUT"},
+         "simulation_us_per_run": o["simulation_us_per_run"],
+         "overhead_us_per_run": o["setup_us_per_run"] + o["summary_us_per_run"], "overhead_fraction": o["overhead_fraction"],
+         "schedule": {"full_static_s": full["threads2_static_s"], "full_dynamic_s": full["threads2_dynamic_s"],
+                      "early_static_s": b["early_stop"]["threads2_static_s"],
+                      "early_dynamic_s": b["early_stop"]["threads2_dynamic_s"]}}
+
+    def figures(wall, cores, base=None, n=runs, n_steps=steps):
+        return {"wall_s": round(wall, 4), "runs_per_s": n / wall, "steps_per_s_per_core": n_steps / wall / cores,
+                "speedup": (base / wall) if base else 1.0}
+
+    c["threads1"] = figures(full["threads1_s"], 1)
+    c["threads2"] = figures(full["threads2_dynamic_s"], 2, full["threads1_s"])
+    attsim = os.path.join(host_build, "bin", "attsim")
+    mpirun = shutil.which("mpirun")
+    help_text = run([attsim, "campaign", "--help"]).stdout
+    if mpirun and "built with MPI" in help_text:
+        env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        # Whole processes, the launcher's start-up included: enough runs (all of the example, full length
+        # with --threads 1 per rank) that the start-up is small against them.
+        walls, mpi_runs = {}, 200
+        for np_ in (1, 2):
+            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", name, "--runs", f"0:{mpi_runs}",
+                   "--threads", "1", "-q", "--no-plot", "-o", "OUT"]
+            c["commands"][f"mpi_np{np_}"] = " ".join(cmd)
+            best = []
+            for _ in range(3):
+                with tempfile.TemporaryDirectory() as d:
+                    cmd[-1] = os.path.join(d, "out")
+                    t0 = time.monotonic()
+                    run(cmd, env=env)
+                    best.append(time.monotonic() - t0)
+            walls[np_] = sorted(best)[1]
+        c["mpi_runs"] = mpi_runs
+        for np_ in (1, 2):  # steps are not counted across processes: runs/s only
+            c[f"mpi_np{np_}"] = {"wall_s": round(walls[np_], 4), "runs_per_s": mpi_runs / walls[np_],
+                                 "runs_per_s_per_core": mpi_runs / walls[np_] / np_, "speedup": walls[1] / walls[np_]}
+    c["goals"] = {"two_threads_ge_1.8x_one": {"value": round(c["threads2"]["speedup"], 2), "met": c["threads2"]["speedup"] >= 1.8},
+                  "per_run_overhead_le_2pct": {"value": round(100 * c["overhead_fraction"], 3),
+                                               "met": c["overhead_fraction"] <= 0.02}}
+    if "mpi_np2" in c:
+        c["goals"]["mpirun_np2_ge_1.8x_np1"] = {"value": round(c["mpi_np2"]["speedup"], 2), "met": c["mpi_np2"]["speedup"] >= 1.8}
+    return c
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--host-build", default="build/host", help="host build directory (configured with ATTSIM_BUILD_BENCH=ON)")
@@ -132,6 +202,7 @@ def main():
     ap.add_argument("--out", default="out/bench.json", help="JSON file to write")
     ap.add_argument("--repetitions", type=int, default=15, help="Google Benchmark repetitions")
     ap.add_argument("--min-time", type=float, default=0.1, help="[s] minimum time per repetition")
+    ap.add_argument("--campaign-runs", type=int, default=40, help="one-orbit runs of the campaign bench")
     a = ap.parse_args()
 
     bench_dir = os.path.join(a.host_build, "host", "bench")
@@ -177,7 +248,7 @@ def main():
 
     # 3. Targets.
     plugin = os.path.abspath(os.path.join(bench_dir, "libattsim_insn_count.so"))
-    insns, rhs = {}, {}
+    insns, rhs, field = {}, {}, {}
     builds = {"m4f": a.m4f_build, "m7": a.m7_build}
     for prefix, opt, qemu_machine, scalar in TARGETS:
         elf = os.path.join(builds[opt], "attsim_bench_image.elf")
@@ -186,20 +257,28 @@ def main():
                                       f"-semihosting-config enable=on,target=native -kernel {elf} "
                                       f"-plugin {plugin} -d plugin -D LOG")
         for (kind, case), v in counts.items():
-            (insns if kind == "step" else rhs)[f"{prefix}_{scalar}_{case}"] = round(v, 1)
+            {"step": insns, "rhs": rhs, "field": field}[kind][f"{prefix}_{scalar}_{case}"] = round(v, 1)
     result["target_instructions_per_step"] = insns
     result["target_instructions_per_rhs"] = rhs
+    result["target_instructions_per_field_evaluation"] = field
 
     # 4. Work-precision.
     wp_exe = os.path.join(bench_dir, "attsim_bench_work_precision")
     _, wp = run_json(lambda out: [wp_exe, out])
     result["commands"]["work_precision"] = wp_exe
     for r in wp["rows"]:
+        if r["scalar"] == "float_plain":  # the baseline update: an error column, not a product to cost
+            continue
         r["host_ms"] = round(r["steps"] * ns[f"{r['scalar']}_{r['case']}"] / 1e6, 3)
         target = "cortex-m4f_float" if r["scalar"] == "float" else "cortex-m7_double"
         r["target"] = target.split("_")[0]
         r["target_instructions"] = round(r["steps"] * insns[f"{target}_{r['case']}"])
     result["work_precision"] = wp
+
+    # 5. Campaigns: threads, schedules, per-run overhead; MPI ranks when attsim has MPI.
+    campaign = campaign_bench(a.host_build, bench_dir, a.campaign_runs)
+    result["campaign"] = campaign
+    result["commands"]["campaign"] = campaign.pop("commands")
 
     # Goals of issue 6.
     m4f_all = insns["cortex-m4f_float_all"]
@@ -210,6 +289,9 @@ def main():
         "host_double_all_within_2x_flop_floor": {"ratio": floor["double_all"]["measured_over_floor"],
                                                  "met": floor["double_all"]["measured_over_floor"] <= FLOOR_FACTOR_GOAL},
     }
+    m4f_igrf13 = field["cortex-m4f_float_igrf13"]
+    result["goals"]["m4f_float_igrf13_field_instructions_le_3000"] = {
+        "value": m4f_igrf13, "met": m4f_igrf13 <= M4F_IGRF13_FIELD_GOAL}
 
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
@@ -242,12 +324,36 @@ def main():
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
            for c in cases])
+    table("targets: instructions per IGRF-14 field evaluation B_E(r_E), qemu TCG plugin; host ns (median CPU)",
+          ["degree"] + [f"{p} {s}" for p, _, _, s in TARGETS] + ["host double ns", "host float ns"],
+          [[str(n)] + [f"{field[f'{p}_{s}_igrf{n}']:.0f}" for p, _, _, s in TARGETS]
+           + [f"{ns.get(f'field_{s}_igrf{n}', float('nan')):.1f}" for s in ("double", "float")]
+           for n in IGRF_DEGREES])
     table(f"work-precision: default satellite, all torques, {wp['duration_s']:.0f} s, reference self-check "
           f"{wp['reference_self_check_rad']['all']:.1e} rad",
-          ["scalar", "dt [s]", "steps", "max error [rad]", "host ms", "target", "target instructions"],
-          [[r["scalar"], f"{r['dt_s']:g}", r["steps"], f"{r['max_angle_error_rad']:.2e}", f"{r['host_ms']:.1f}",
-            r["target"], f"{r['target_instructions']:.3g}"] for r in wp["rows"]])
-    print("\ngoals (issue 6):")
+          ["dt [s]", "double [rad]", "float plain [rad]", "float [rad]", "steps", "host ms (double / float)",
+           "M7 / M4F instructions"], work_precision_rows(wp["rows"]))
+    c = campaign
+    rows = [["1 thread", f"{c['threads1']['runs_per_s']:.1f}", f"{c['threads1']['steps_per_s_per_core']:.3g}", "1.00"],
+            ["2 threads", f"{c['threads2']['runs_per_s']:.1f}", f"{c['threads2']['steps_per_s_per_core']:.3g}",
+             f"{c['threads2']['speedup']:.2f}"]]
+    table(f"campaign: {c['runs']} one-orbit runs of {c['campaign']} ({c['steps_per_run']:.0f} steps each), wall time",
+          ["workers", "runs/s", "steps/s per core", "speedup"], rows)
+    if "mpi_np1" in c:
+        table(f"campaign: mpirun, {c['mpi_runs']} runs, one thread per rank, whole processes (start-up included)",
+              ["ranks", "runs/s", "runs/s per core", "speedup"],
+              [[str(n), f"{c[f'mpi_np{n}']['runs_per_s']:.1f}", f"{c[f'mpi_np{n}']['runs_per_s_per_core']:.1f}",
+                f"{c[f'mpi_np{n}']['speedup']:.2f}"] for n in (1, 2)])
+    table("campaign: static against dynamic distribution on 2 threads (wall s)",
+          ["runs", "static", "dynamic"],
+          [["full length", f"{c['schedule']['full_static_s']:.3f}", f"{c['schedule']['full_dynamic_s']:.3f}"],
+           ["stop once settled", f"{c['schedule']['early_static_s']:.3f}", f"{c['schedule']['early_dynamic_s']:.3f}"]])
+    print(f"campaign: per-run overhead {c['overhead_us_per_run']:.1f} us = {100 * c['overhead_fraction']:.2f} % of a "
+          f"one-orbit run ({c['simulation_us_per_run'] / 1000:.2f} ms)")
+    for name, g in c["goals"].items():
+        print(f"  {name}: {g['value']} -> {'met' if g['met'] else 'NOT met'}")
+
+    print("\ngoals (issues 6 and 15):")
     for name, g in result["goals"].items():
         figure = g.get("value", g.get("ratio"))
         print(f"  {name}: {figure} -> {'met' if g['met'] else 'NOT met'}")

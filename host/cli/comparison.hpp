@@ -48,7 +48,7 @@ struct ReferenceCheck {
   std::vector<double> self_check_angle_series;  //!< [rad] per report
 };
 
-/// The report times [s] of a scenario: k · output_every.
+/// The report times [s] of a scenario: t0 + k · output_every (absolute, as the simulator's clock).
 std::vector<reference::Real> report_times(const host::Scenario& s);
 
 /// Runs the reference at options.tolerance and options.tolerance / 100; `check` gets the comparison of
@@ -59,16 +59,23 @@ reference::ReferenceRun checked_reference(const host::Scenario& s, const referen
 /// The firmware run in scalar T over s against `ref` (sampled at report_times(s)).
 template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, const reference::ReferenceRun& ref);
 
-/// All of it: double and float runs and the checked reference.
+/// The float floor over s against `ref`: the firmware's float right-hand side (parameters rounded to
+/// float as the firmware rounds them, stage states and times rounded to float for each evaluation),
+/// with the state, the RK4 update and time carried in long double. No float state update can do
+/// better than the rounding of the right-hand side itself, so this is how far float can get.
+FirmwareErrors float_floor_errors(const host::Scenario& s, const reference::ReferenceRun& ref);
+
+/// All of it: double and float runs, the float floor and the checked reference.
 struct Comparison {
   std::vector<double> t;        //!< [s] report times
   FirmwareErrors double_run;    //!< the firmware in double
   FirmwareErrors float_run;     //!< the firmware in float
+  FirmwareErrors float_floor;   //!< float right-hand side, long double state and update
   ReferenceCheck reference;     //!< the reference's self-check
 };
 
-/// Compares the firmware in both scalars with the reference over s; after an interrupted double run
-/// the float run is not started.
+/// Compares the firmware in both scalars with the reference over s; after an interrupted run the
+/// later ones (double, float, float floor, in that order) are not started.
 Comparison compare_scenario(const host::Scenario& s, const reference::ReferenceOptions& options = {});
 
 }  // namespace attsim::cli

@@ -34,6 +34,7 @@ ReferenceSample sample_of(const ReferenceModel<Real>& m, const StateR& s, Real t
   const Vec<Real> w = m.rate(s);
   r.omega_BN_B = Vec3<Real>(w[0], w[1], w[2]);
   r.energy = m.jacobi(s, t);
+  for (std::size_t k = 0; k < m.n_rods; ++k) r.rod_B[k] = m.rod_flux(s, k);
   return r;
 }
 
@@ -82,12 +83,13 @@ ReferenceRun propagate_reference_commanded(const SimulatorParams<double>& p, con
   run.energy_defined = false;  // commands are inputs: E is not an integral of the run as a whole
   run.samples.reserve(times.size());
   StateR s = model.initial_state(p);
+  const Real t0 = Real(p.t0);
   std::size_t k = 0;
-  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
-  const Real t_last = times.empty() ? Real(0) : times.back();
-  Real t = 0;
+  for (; k < times.size() && times[k] <= t0; ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  const Real t_last = times.empty() ? t0 : times.back();
+  Real t = t0;
   for (std::size_t c = 0; c <= commands.size() && t < t_last; ++c) {
-    // Segment c: from t (the previous command's time, or 0) to the next command's time, or the end.
+    // Segment c: from t (the previous command's time, or t0) to the next command's time, or the end.
     const Real t_to = c < commands.size() ? (commands[c].t < t_last ? commands[c].t : t_last) : t_last;
     if (t_to > t) k = advance(model, s, t, t_to, times, k, options, run);
     t = t_to > t ? t_to : t;
@@ -104,28 +106,61 @@ ReferenceRun propagate_reference_commanded(const SimulatorParams<double>& p, con
   return run;
 }
 
+static_assert(std::tuple_size<StateR>::value == 20, "propagate_reference's declaration spells the state size");
+
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
   const ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  return propagate_reference(model, model.initial_state(p), Real(p.t0), times, options);
+}
+
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
+                                 const ReferenceOptions& options) {
+  ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  std::array<Real, max_rods> B0{};
+  std::array<bool, max_rods> has_B0{};
+  if (rods.enabled) {
+    for (int i = 0; i < rods.count && i < int(max_rods); ++i) {
+      const HysteresisRod<double>& r = rods.rods[i];
+      model.add_rod(ReferenceRod<Real>::make({Real(r.axis_B(0)), Real(r.axis_B(1)), Real(r.axis_B(2))}, Real(r.volume),
+                                             Real(r.coercivity), Real(r.remanence), Real(r.saturation)));
+      B0[std::size_t(i)] = Real(r.initial_flux_density);
+      has_B0[std::size_t(i)] = r.has_initial_flux_density;
+    }
+  }
+  if (eddy.enabled) {
+    model.eddy = true;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j) model.M_eddy[i][j] = Real(eddy.M(Eigen::Index(i), Eigen::Index(j)));
+  }
+  StateR s0 = model.initial_state(p);
+  model.set_initial_flux(s0, B0, has_B0);
+  return propagate_reference(model, s0, Real(p.t0), times, options);
+}
+
+ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const StateR& s0, Real t0,
+                                 const std::vector<Real>& times, const ReferenceOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   ReferenceRun run;
   run.energy_defined = model.jacobi_defined();
+  run.n_rods = model.n_rods;
   run.samples.reserve(times.size());
-  StateR s = model.initial_state(p);
+  StateR s = s0;  // the state at t0; the field runs on absolute time
   std::size_t k = 0;
-  // Times at t = 0 are observed from the initial state directly (integrate_times starts there too).
-  for (; k < times.size() && times[k] <= Real(0); ++k) run.samples.push_back(sample_of(model, s, times[k]));
+  // Times at t0 are observed from the initial state directly (integrate_times starts there too).
+  for (; k < times.size() && times[k] <= t0; ++k) run.samples.push_back(sample_of(model, s, times[k]));
   if (k < times.size()) {
     std::vector<Real> t_obs;
     t_obs.reserve(times.size() - k + 1);
-    t_obs.push_back(Real(0));
+    t_obs.push_back(t0);
     t_obs.insert(t_obs.end(), times.begin() + static_cast<std::ptrdiff_t>(k), times.end());
     CountingSystem sys{&model, &run.evaluations};
     Controlled stepper{ErrorChecker(options.tolerance, options.tolerance)};
     bool first = true;
     run.steps = odeint::integrate_times(stepper, sys, s, t_obs.begin(), t_obs.end(), options.initial_step,
                                         [&](const StateR& x, Real t) {
-                                          if (first) {  // the t = 0 entry added above
+                                          if (first) {  // the t0 entry added above
                                             first = false;
                                             return;
                                           }

@@ -7,12 +7,15 @@
 // at a 100× tighter tolerance (the self-check) and report the difference.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
 #include "attsim/core/types.hpp"
 #include "attsim/sim/simulator_params.hpp"
+#include "attsim/torques/eddy_current_damping.hpp"
+#include "attsim/torques/hysteresis_rods.hpp"
 
 namespace attsim::host::reference {
 
@@ -34,13 +37,16 @@ struct ReferenceSample {
   Real t = 0;                       //!< [s]
   Mat3<Real> C_OB;                  //!< [-] direction cosines as integrated (v_O = C_OB v_B)
   Vec3<Real> omega_BN_B;            //!< [rad/s] absolute rate, body axes
-  Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined)
+  Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined); with rods
+                                    //!< or eddy currents, the conservative torques' part of it
+  std::array<Real, 8> rod_B{};      //!< [T] flux density of each rod (the first ReferenceRun::n_rods)
 };
 
 /// A reference run at the report times.
 struct ReferenceRun {
   std::vector<ReferenceSample> samples;  //!< one per requested time, in order
   bool energy_defined = false;           //!< E is a first integral of this model
+  std::size_t n_rods = 0;                //!< hysteresis rods in the model
   std::size_t steps = 0;                 //!< accepted steps
   std::size_t evaluations = 0;           //!< right-hand side evaluations
   Real max_orthonormality_error = 0;     //!< max over samples of max |C Cᵀ − I|
@@ -54,15 +60,29 @@ struct ReferenceCommand {
   Vec3<Real> tau_B = Vec3<Real>::Zero(); //!< [N m] commanded external torque, body axes
 };
 
-/// The reference model of p driven by piecewise-constant commands (ascending t, >= 0; none before the
-/// first): the integration restarts at each command's time from the state reached there, so no step
-/// straddles a change. Sampled at `times` (ascending, >= 0, [s]) as propagate_reference.
+/// The reference model of p driven by piecewise-constant commands (ascending t, >= p.t0; none before the
+/// first): the integration starts at p.t0 and restarts at each command's time from the state reached
+/// there, so no step straddles a change. Sampled at `times` (absolute, ascending, >= p.t0, [s]) as
+/// propagate_reference.
 ReferenceRun propagate_reference_commanded(const SimulatorParams<double>& p, const std::vector<ReferenceCommand>& commands,
                                            const std::vector<Real>& times, const ReferenceOptions& options = {});
 
-/// Integrates the reference model of p from t = 0 (p.t0 is ignored) and samples it at `times`
-/// (ascending, >= 0, [s]).
+/// Integrates the reference model of p from its initial state at t = p.t0 and samples it at `times`
+/// (absolute, ascending, >= p.t0, [s]); the field's argument of latitude is u0 + ω0 t at absolute t.
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
+
+/// The same with hysteresis rods and eddy-current damping (their parameters read as plain numbers; the
+/// rods' initial flux as the firmware defines it: B(0) when given, else the limb of the initial sign of Ḣ).
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
+                                 const ReferenceOptions& options = {});
+
+template <typename R> struct ReferenceModel;
+
+/// Integrates `model` from the state s0 at t = t0 [s] (layout of reference_model.hpp's State) and samples
+/// it at `times` (absolute, ascending, >= t0, [s]).
+ReferenceRun propagate_reference(const ReferenceModel<Real>& model, const std::array<Real, 20>& s0, Real t0,
+                                 const std::vector<Real>& times, const ReferenceOptions& options = {});
 
 }  // namespace attsim::host::reference

@@ -14,6 +14,8 @@
 #include <map>
 #include <new>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 
 #include <toml++/toml.h>
@@ -22,12 +24,20 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
+#include "attsim/sim/simulator.hpp"
+#include "attsim/sim/param_list.h"
 #include "scenario/params_cast.hpp"
 #include "scenario/run_limits.hpp"
+#include "scenario/scenario_table.hpp"
 #include "status_message.hpp"
 
 namespace attsim::host {
 namespace {
+
+/// Largest |ΔH|/H_c one step may make at the initial state of a scenario with rods: the rods' ODE is
+/// stiff near a limb (attraction rate ≈ |Ḣ|/H_c), and RK4 follows it only while a step moves H by a
+/// small part of H_c (docs/model.md, choosing the step).
+constexpr double kMaxRodStepRatio = 0.25;
 
 /// Relative slack when checking that a ratio of times is a whole number.
 constexpr double kWholeSlack = 1e-9;
@@ -248,30 +258,42 @@ class TableReader {
 
 Vec3<double> vec3(const std::array<double, 3>& a) { return Vec3<double>(a[0], a[1], a[2]); }
 
-/// The key most likely responsible for a non-finite derived parameter.
-std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioForm& f) {
-  if (!all_finite(p.inertia)) return "satellite.inertia";
-  if (!is_finite(p.orbit.radius)) return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
-  if (!is_finite(p.orbit.inclination)) return "orbit.inclination_deg";
-  if (!is_finite(p.orbit.arg_latitude0)) return "orbit.arg_latitude_deg";
-  if (!is_finite(p.orbit.mu)) return "orbit.mu";
-  if (!is_finite(p.field.equatorial)) return "field.equatorial_T";
-  if (!is_finite(p.field.reference_radius)) return "field.reference_radius";
-  const double ratio = p.field.reference_radius / p.orbit.radius;
-  if (!std::isfinite(p.field.equatorial * ratio * ratio * ratio)) return "field.reference_radius";
-  if (!all_finite(p.magnet.m_B)) return "torques.magnet.dipole";
-  if (!all_finite(p.shell.K)) {
+/// The key a file used for the parameter whose key is `key` in attsim/sim/param_list.h (the first of
+/// its alternative forms there); "run" for a parameter no file sets.
+std::string key_as_written(std::string_view key, const ScenarioForm& f) {
+  if (key.empty()) return "run";
+  if (key == "orbit.radius") return f.orbit_by_altitude ? "orbit.altitude" : "orbit.radius";
+  if (key == "initial.quaternion") return f.attitude == AttitudeForm::angles_deg ? "initial.angles_deg" : "initial.quaternion";
+  if (key == "initial.rate_abs") return f.rate == RateForm::relative ? "initial.rate_rel" : "initial.rate_abs";
+  if (key == "torques.shell.k") {
     switch (f.shell) {
-      case ShellForm::k_axis: return "torques.shell.k";
+      case ShellForm::k_axis: break;
       case ShellForm::permeability_volume_axis: return "torques.shell.volume";
       case ShellForm::susceptibility: return "torques.shell.susceptibility";
     }
   }
-  if (!is_finite(p.aero.force)) return "torques.aero.force";
-  if (!all_finite(p.aero.r_cp_B)) return "torques.aero.center_of_pressure";
-  if (!all_finite(p.q_OB)) return f.attitude == AttitudeForm::angles_deg ? "initial.angles_deg" : "initial.quaternion";
-  if (!all_finite(p.omega_BN_B)) return f.rate == RateForm::relative ? "initial.rate_rel" : "initial.rate_abs";
-  if (!is_finite(p.dt)) return "run.step";
+  return std::string(key);
+}
+
+/// The key most likely responsible for a non-finite derived parameter: the first non-finite member in
+/// the order of attsim/sim/param_list.h, then the field's scale B_e (R_ref/R)³.
+std::string locate_non_finite(const SimulatorParams<double>& p, const ScenarioForm& f) {
+  const auto finite = [](const auto& m) {
+    using M = std::decay_t<decltype(m)>;
+    if constexpr (std::is_same_v<M, bool>) {
+      return true;
+    } else if constexpr (std::is_floating_point_v<M>) {
+      return is_finite(m);
+    } else {
+      return all_finite(m);
+    }
+  };
+#define ATTSIM_LOCATE_FIELD(type, name, dim, via, member, key, doc) \
+  if (!finite(p.member)) return key_as_written(key, f);
+  ATTSIM_PARAM_LIST(ATTSIM_LOCATE_FIELD, double)
+#undef ATTSIM_LOCATE_FIELD
+  if (!is_finite(DipoleField<double>(p.field, p.orbit.radius, p.orbit.inclination).magnitude_scale()))
+    return "field.reference_radius";
   return "run";
 }
 
@@ -375,8 +397,93 @@ void read_shell(Context& ctx, const toml::table& s, Scenario& sc) {
   p.shell.enabled = enabled;
 }
 
+/// The key of rod field a Status of HysteresisRod::validate refers to.
+const char* rod_key_of(Status s, const HysteresisRod<double>& r) {
+  switch (s) {
+    case Status::zero_rod_axis: return "torques.hysteresis_rod.axis";
+    case Status::non_positive_rod_volume: return "torques.hysteresis_rod.volume";
+    case Status::non_positive_rod_coercivity: return "torques.hysteresis_rod.coercivity";
+    case Status::non_positive_rod_saturation: return "torques.hysteresis_rod.saturation";
+    case Status::invalid_rod_remanence: return "torques.hysteresis_rod.remanence";
+    case Status::rod_flux_density_out_of_range: return "torques.hysteresis_rod.initial_flux_density";
+    default: return r.volume > 0 && r.coercivity > 0 ? "torques.hysteresis_rod.saturation" : "torques.hysteresis_rod.volume";
+  }
+}
+
+/// [[torques.hysteresis_rod]]: an array of tables, one per rod.
+void read_rods(Context& ctx, TableReader& t, Scenario& sc) {
+  HysteresisRods<double, kMaxRods>& rods = sc.passive.rods;
+  rods.enabled = false;
+  rods.count = 0;
+  const toml::node* n = t.find("hysteresis_rod");
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) {
+    ctx.fail_at(n->source(), "torques.hysteresis_rod",
+                std::string("expected an array of tables ([[torques.hysteresis_rod]], one per rod), got ") + type_name(n->type()));
+  }
+  if (a->size() > static_cast<std::size_t>(kMaxRods)) {
+    ctx.fail_at((*a)[kMaxRods].source(), "torques.hysteresis_rod",
+                std::to_string(a->size()) + " rods, more than the capacity " + std::to_string(kMaxRods) + " (" +
+                    status_name(Status::too_many_rods) + ")");
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::table& rt = *(*a)[i].as_table();
+    TableReader r(ctx, rt, "torques.hysteresis_rod",
+                  {"axis", "volume", "coercivity", "remanence", "saturation", "initial_flux_density"});
+    HysteresisRod<double>& rod = rods.rods[i];
+    rod.axis_B = vec3(r.vector<3>("axis"));
+    rod.volume = r.number("volume");
+    rod.coercivity = r.number("coercivity");
+    rod.remanence = r.number("remanence");
+    rod.saturation = r.number("saturation");
+    rod.has_initial_flux_density = r.has("initial_flux_density");
+    rod.initial_flux_density = r.number_or("initial_flux_density", 0.0);
+    const Status st = rod.validate();
+    if (st != Status::ok) {
+      const std::string key = rod_key_of(st, rod);
+      const toml::node* at = rt.get(key.substr(key.rfind('.') + 1));
+      ctx.fail_at(at ? at->source() : rt.source(), key,
+                  "rod " + std::to_string(i + 1) + ": " + status_message(st) + " (" + status_name(st) + ")");
+    }
+  }
+  rods.count = static_cast<int>(a->size());
+  rods.enabled = rods.count > 0;
+}
+
+/// [torques.eddy_current]: `coefficient` (M = m I) or `tensor` (3×3, symmetric positive semi-definite).
+void read_eddy(Context& ctx, TableReader& t, Scenario& sc) {
+  EddyCurrentDamping<double>& e = sc.passive.eddy;
+  e.enabled = false;
+  sc.form.eddy_present = false;
+  const toml::table* et = t.subtable("eddy_current");
+  if (!et) return;
+  TableReader r(ctx, *et, "torques.eddy_current", {"enabled", "coefficient", "tensor"});
+  sc.form.eddy_present = true;
+  const bool scalar = r.one_of("coefficient", "tensor");
+  const std::string key = scalar ? "torques.eddy_current.coefficient" : "torques.eddy_current.tensor";
+  if (scalar) {
+    sc.form.eddy = EddyForm::coefficient;
+    sc.form.eddy_coefficient = r.number("coefficient");
+    if (sc.form.eddy_coefficient < 0.0) {
+      ctx.fail_key(key, "must be >= 0 [S m^4], got " + format_number(sc.form.eddy_coefficient) + " (" +
+                            status_name(Status::indefinite_eddy_tensor) + ")");
+    }
+    e.set_isotropic(sc.form.eddy_coefficient);
+  } else {
+    sc.form.eddy = EddyForm::tensor;
+    const auto M = r.matrix3("tensor");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) e.M(i, j) = M[std::size_t(i)][std::size_t(j)];
+  }
+  const Status st = e.validate();
+  if (st != Status::ok) ctx.fail_key(key, std::string(status_message(st)) + " (" + status_name(st) + ")");
+  e.enabled = r.boolean_or("enabled", true);
+}
+
 void read_torques(Context& ctx, TableReader& root, Scenario& sc) {
-  TableReader t(ctx, root.required_subtable("torques"), "torques", {"gravity_gradient", "magnet", "shell", "aero"});
+  TableReader t(ctx, root.required_subtable("torques"), "torques",
+                {"gravity_gradient", "magnet", "shell", "aero", "hysteresis_rod", "eddy_current"});
   SimulatorParams<double>& p = sc.params;
   p.gravity_gradient.enabled = t.boolean("gravity_gradient");
   p.magnet.enabled = false;
@@ -394,6 +501,8 @@ void read_torques(Context& ctx, TableReader& root, Scenario& sc) {
     p.aero.force = at.number("force");
     p.aero.r_cp_B = vec3(at.vector<3>("center_of_pressure"));
   }
+  read_rods(ctx, t, sc);
+  read_eddy(ctx, t, sc);
 }
 
 /// Reads [initial] (after [orbit], whose rate turns rate_rel into omega_BN_B).
@@ -445,6 +554,59 @@ void read_run(Context& ctx, TableReader& root, Scenario& sc) {
   }
 }
 
+/// [settle] (optional): what `attsim settle` calls settled.
+void read_settle(Context& ctx, TableReader& root, Scenario& sc) {
+  const toml::table* st = root.subtable("settle");
+  if (!st) return;
+  TableReader t(ctx, *st, "settle", {"body_axis", "target", "threshold_deg", "window"});
+  SettleSettings& s = sc.settle;
+  s.present = true;
+  if (t.has("body_axis")) {
+    s.has_body_axis = true;
+    s.body_axis = t.vector<3>("body_axis");
+    if (s.body_axis[0] == 0.0 && s.body_axis[1] == 0.0 && s.body_axis[2] == 0.0)
+      ctx.fail_key("settle.body_axis", "must not be the zero vector");
+  }
+  if (const toml::node* n = t.find("target")) {
+    if (n->is_string()) {
+      if (n->as_string()->get() != "field")
+        ctx.fail_at(n->source(), "settle.target", "expected \"field\" or [x, y, z] in orbital axes, got \"" +
+                                                      n->as_string()->get() + "\"");
+      s.target_is_field = true;
+    } else {
+      s.target_is_field = false;
+      s.target_O = t.vector<3>("target");
+      if (s.target_O[0] == 0.0 && s.target_O[1] == 0.0 && s.target_O[2] == 0.0)
+        ctx.fail_key("settle.target", "must not be the zero vector");
+    }
+  }
+  s.threshold_deg = t.number_or("threshold_deg", 10.0);
+  if (!(s.threshold_deg > 0.0 && s.threshold_deg <= 180.0))
+    ctx.fail_key("settle.threshold_deg", "must be in (0, 180] [deg], got " + format_number(s.threshold_deg));
+  if (t.has("window")) {
+    s.has_window = true;
+    s.window_s = t.number("window");
+    if (!(s.window_s >= 0.0)) ctx.fail_key("settle.window", "must be >= 0 [s], got " + format_number(s.window_s));
+  }
+}
+
+/// Fails naming run.step when one step would move a rod's H by more than kMaxRodStepRatio H_c at the
+/// initial state (the firmware's own measure, HysteresisRods::max_step_ratio).
+void check_rod_step(const Context& ctx, const Scenario& sc) {
+  if (!(sc.passive.rods.enabled && sc.passive.rods.count > 0)) return;
+  Simulator<double, PassiveMagneticModels<double, kMaxRods>> sim;
+  if (sim.init(sc.params, sc.passive.rods, sc.passive.eddy) != Status::ok) return;  // named elsewhere
+  const auto& sys = sim.dynamics();
+  const auto c = sys.context(sim.state(), sim.time());
+  const double ratio = sim.models().template get<HysteresisRods<double, kMaxRods>>().max_step_ratio(c, sc.params.dt);
+  if (ratio > kMaxRodStepRatio) {
+    const double dt_max = sc.params.dt * kMaxRodStepRatio / ratio;
+    ctx.fail_key("run.step", "cannot resolve the hysteresis rods at the initial rates: one step moves H by " +
+                                 format_number(ratio) + " H_c (at most " + format_number(kMaxRodStepRatio) +
+                                 "); use a step of at most " + format_number(dt_max) + " s");
+  }
+}
+
 /// Whole-number ratio a / b (b > 0) of at most max_run_steps(scalar), or fails naming key.
 std::uint64_t whole_ratio(const Context& ctx, double a, double b, Scalar scalar, const std::string& key,
                           const std::string& what) {
@@ -490,15 +652,17 @@ Scenario read_root(Context& ctx, const toml::table& root_table, std::string_view
   Scenario sc;
   sc.source = std::string(source);
   sc.params = SimulatorParams<double>{};
-  TableReader root(ctx, root_table, "", {"satellite", "orbit", "field", "torques", "initial", "run"});
+  TableReader root(ctx, root_table, "", {"satellite", "orbit", "field", "torques", "initial", "run", "settle"});
   read_satellite(ctx, root, sc);
   read_orbit(ctx, root, sc);
   read_field(ctx, root, sc);
   read_torques(ctx, root, sc);
   read_initial(ctx, root, sc);
   read_run(ctx, root, sc);
+  read_settle(ctx, root, sc);
   validate_with_firmware(ctx, sc);
   check_run(ctx, sc);
+  check_rod_step(ctx, sc);
   return sc;
 }
 
@@ -548,6 +712,20 @@ LoadResult parse_scenario(std::string_view text, std::string_view source_name) n
     return failure(std::string(source_name) + ": out of memory while reading the scenario", "");
   } catch (const std::exception& e) {
     return failure(std::string(source_name) + ": " + e.what(), "");
+  } catch (...) {
+    return failure(std::string(source_name) + ": unexpected error while reading the scenario", "");
+  }
+}
+
+LoadResult load_scenario_table(const toml::table& root, std::string_view source_name) noexcept {
+  try {
+    const std::string source(source_name.empty() ? std::string_view("<scenario>") : source_name);
+    Context ctx(source);
+    LoadResult r;
+    r.scenario = read_root(ctx, root, source);
+    return r;
+  } catch (const ScenarioError& e) {
+    return failure(e.message, e.key);
   } catch (...) {
     return failure(std::string(source_name) + ": unexpected error while reading the scenario", "");
   }

@@ -12,6 +12,9 @@
 #   ATTSIM_CROSS_PAINTED_GOAL   [bytes] reported against that measurement
 #   ATTSIM_CROSS_CLOSED_LOOP    ON: also check attsim::firmware_closed_loop (float, bare metal) with
 #                               ATTSIM_CROSS_CLOSED_LOOP_BUDGET "key=bytes;..." enforced on it
+#   ATTSIM_CROSS_IGRF_BUDGET_<s> "key=bytes;..." enforced on the IGRF configuration's program (attsim_igrf_<s>:
+#                               the IGRF-14 C API, degree 13; stack = attsim_igrf_field_<s>'s call graph)
+#   ATTSIM_CROSS_PASSIVE_BUDGET_<s>  "key=bytes;..." enforced on the passive-magnetic program (row "rods")
 # Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
 # the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
 # by a regression guard (docs/integration.md lists both).
@@ -27,21 +30,32 @@ set(ATTSIM_CROSS_PAINTED_LIMIT "")
 set(ATTSIM_CROSS_PAINTED_GOAL "")
 set(ATTSIM_CROSS_CLOSED_LOOP OFF)
 set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "")
+set(ATTSIM_CROSS_IGRF_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_IGRF_BUDGET_double "data=0;bss=0")
+set(ATTSIM_CROSS_PASSIVE_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_PASSIVE_BUDGET_double "data=0;bss=0")
 
 if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_SCALARS float)
   set(ATTSIM_CROSS_BAREMETAL ON)
   set(ATTSIM_CROSS_QEMU_MACHINE mps2-an386)
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
-  # Every goal is met and enforced: text, state, the step's call-graph stack and the painted stack (which
-  # includes libm's sinf/cosf frames on an inclined orbit).
+  # Every goal but text is met and enforced: state, the step's call-graph stack and the painted stack
+  # (which includes libm's sinf/cosf frames on an inclined orbit). Text: the compensated state update,
+  # its norm check and the unit read-out of q take the firmware to 8355 B (docs/integration.md, Findings
+  # 6), so the enforced budget is 8384 B, within the 512 B the product allows above the 8192 B goal.
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
-  set(ATTSIM_CROSS_BUDGET_float "text=8192;data=0;bss=0;state=256;stack=512")
+  set(ATTSIM_CROSS_BUDGET_float "text=8384;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
   # The closed-loop configuration's own row (the standard models plus the two command inputs).
   set(ATTSIM_CROSS_CLOSED_LOOP ON)
   set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "text=9216;data=0;bss=0;state=288;stack=512")
+  # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.
+  set(ATTSIM_CROSS_IGRF_BUDGET_float "text=24576;data=0;bss=0;state=1024;stack=512")
+  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12 KiB text, the state within
+  # its C storage (attsim_passive_sim_f, 1088 B), 704 B stack.
+  set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1088;stack=704")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)

@@ -57,7 +57,7 @@ attsim_cli_case(simulate_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/short.tom
 
 # compare: the JSON names of the issue, the CSV, and exit status 2 beyond the tolerance.
 attsim_cli_case(compare_json ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/short.toml --json --out-dir ${work}/compare
-  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;float.max_angle_error_rad\\;reference.self_check_angle_rad\\;double.rms_angle_error_rad\\;double.max_rate_error_rad_s\\;double.max_quaternion_norm_error\\;double.energy_relative_drift\\;double.wall_time_s\\;reference.max_orthonormality_error\\;pass"
+  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;float.max_angle_error_rad\\;float_floor.max_angle_error_rad\\;reference.self_check_angle_rad\\;double.rms_angle_error_rad\\;double.max_rate_error_rad_s\\;double.max_quaternion_norm_error\\;double.energy_relative_drift\\;double.wall_time_s\\;reference.max_orthonormality_error\\;pass"
           -DCSV=${work}/compare/compare.csv -DCSV_ROWS=61 -DCLEAN_DIR=${work}/compare)
 attsim_cli_case(compare_beyond_tolerance ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/short.toml --tolerance 1e-30
   --no-plot --out-dir ${work}/tolerance
@@ -110,10 +110,10 @@ attsim_cli_case(converge_rejects_halvings_past_float_step_limit ARGS converge ${
 attsim_cli_case(simulate_fails_mid_run_to_file ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
   -o ${work}/mid_run/run.csv
   OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DABSENT=${work}/mid_run/run.csv -DCLEAN_DIR=${work}/mid_run
-          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state.*nothing was written")
+          "-DSTDERR_MATCH=stopped between the reports at t = [0-9]+ s and t = [0-9]+ s: .*non_finite_state.*nothing was written")
 attsim_cli_case(simulate_fails_mid_run_to_stdout ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/unstable_spin.toml
   OPTIONS -DEXPECT_EXIT=1 -DONE_LINE_STDERR=ON -DSTDOUT_CLAIM=ON
-          "-DSTDERR_MATCH=stopped between the reports at t = [1-9][0-9]* s and t = [0-9]+ s: .*non_finite_state")
+          "-DSTDERR_MATCH=stopped between the reports at t = [0-9]+ s and t = [0-9]+ s: .*non_finite_state")
 
 # SIGINT / SIGTERM in the middle of a long simulate (10^8 steps): exit 130 / 143, no file nor temporary
 # with -o, and on standard output the rows stderr states (interrupt_test.py).
@@ -137,3 +137,42 @@ add_test(NAME host_cli_version
 attsim_cli_case(converge_json ARGS converge ${CMAKE_CURRENT_SOURCE_DIR}/converge.toml --halvings 3 --json
   --no-plot --out-dir ${work}/converge
   OPTIONS "-DJSON_LENGTHS=dt=4\\;max_angle_error_rad=4\\;order=3" -DCSV=${work}/converge/converge.csv -DCSV_ROWS=4)
+
+# Passive magnetics (docs/passive_magnetic.md). simulate: four rods add rod1_B … rod4_B after energy.
+attsim_cli_case(simulate_rods_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml -o ${work}/rods/run.csv
+  OPTIONS -DCSV=${work}/rods/run.csv
+          "-DCSV_HEADER=t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy,rod1_B,rod2_B,rod3_B,rod4_B"
+          -DCSV_ROWS=61 -DCLEAN_DIR=${work}/rods)
+# The printed scenario with rods loads back and prints identically.
+attsim_cli_case(print_rods ARGS scenario --check ${PROJECT_SOURCE_DIR}/host/examples/csswe.toml
+  OPTIONS -DSTDOUT_FILE=${work}/csswe.toml "-DSTDOUT_MATCH=\\[\\[torques\\.hysteresis_rod\\]\\]")
+attsim_cli_case(print_rods_loads_back ARGS scenario --check ${work}/csswe.toml
+  OPTIONS -DSTDOUT_FILE=${work}/csswe_again.toml)
+set_tests_properties(host_cli_print_rods_loads_back PROPERTIES DEPENDS host_cli_print_rods)
+add_test(NAME host_cli_print_rods_identical
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/csswe.toml ${work}/csswe_again.toml)
+set_tests_properties(host_cli_print_rods_identical PROPERTIES DEPENDS host_cli_print_rods_loads_back)
+# compare: the firmware's rods against the reference's. The rods' torque turns this body by about 1e-3 rad
+# in 600 s, so 1e-5 rad catches a wrong sign or factor; the double run measures 1.2e-6 rad at dt = 0.1 s.
+attsim_cli_case(compare_rods ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot
+  --tolerance 1e-5 --out-dir ${work}/compare_rods
+  OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;reference.self_check_angle_rad\\;pass" "-DSTDOUT_MATCH=\"pass\": true")
+# settle: a slow release settles (and the run stops there); a 600 s tumble does not, with null times.
+attsim_cli_case(settle_json ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --json --no-plot -q
+  -o ${work}/settle/settle.png
+  OPTIONS "-DJSON_KEYS=settled\\;settle_time_s\\;final_angle_deg\\;max_angle_after_settle_deg\\;final_rate_rad_s"
+          "-DSTDOUT_MATCH=\"settled\": true" -DCSV=${work}/settle/settle.csv)
+attsim_cli_case(settle_not_settled ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot -q
+  -o ${work}/unsettled/settle.png
+  OPTIONS "-DSTDOUT_MATCH=\"settled\": false,[^}]*\"settle_time_s\": null,[^}]*\"max_angle_after_settle_deg\": null")
+# field: the issue's JSON keys, and degree 1 at the geocentric north pole on the reference sphere in 2025
+# is the file's g10, g11, h11 (down = −2 g10 = 58700 nT, north = g11 along φ = 0, east = −h11).
+attsim_cli_case(field_json ARGS field --lat 90 --lon 0 --alt 0 --geocentric --degree 1 --date 2025-01-01 --json
+  OPTIONS "-DJSON_KEYS=north_nT\\;east_nT\\;down_nT\\;total_nT"
+          "-DSTDOUT_MATCH=\"north_nT\": -1410\\.(29999|3)[^,]*,[^\"]*\"east_nT\": -4545\\.(49999|5)[^,]*,[^\"]*\"down_nT\": 58(699\\.9999|700)")
+attsim_cli_case(field_rejects_a_date_after_2030 ARGS field --lat 10 --lon 20 --alt 500e3 --date 2030-06-01
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--date: .*epoch_out_of_range" -DONE_LINE_STDERR=ON)
+attsim_cli_case(field_rejects_a_malformed_date ARGS field --lat 10 --lon 20 --alt 500e3 --date 2026-02-30
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--date: .*day 30" -DONE_LINE_STDERR=ON)
+attsim_cli_case(field_rejects_a_latitude_beyond_the_pole ARGS field --lat 91 --lon 20 --alt 500e3 --date 2026-01-01
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--lat" -DONE_LINE_STDERR=ON)

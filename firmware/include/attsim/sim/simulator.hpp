@@ -1,14 +1,21 @@
 // attsim/sim/simulator.hpp — the on-board propagator: validated set-up, fixed-step RK4, telemetry.
 //
-// Usage:   attsim::Simulator<float> sim;            // the standard models; no allocation, ever
+// Usage:   attsim::Simulator<float> sim;            // no allocation, ever
 //          if (sim.init(params) != attsim::Status::ok) { ... }
 //          sim.step(10);                             // ten steps of params.dt
 //          attsim::Vec4<float> q = sim.q_OB();
 // step(n) is all-or-nothing: either n steps are taken, or the state, the time and the tick count are
 // left exactly as they were and the error is returned (and latched: later steps return
 // simulator_faulted until init() is called again). A step fails with non_finite_state when the new
-// state, the quaternion's norm before renormalisation, or the time at the end of the call would not be
-// a finite number.
+// state, the quaternion's squared norm, or the time at the end of the call would not be a finite number.
+//
+// The state update is compensated (integrators/compensated_sum.hpp): the state is carried as x + e,
+// so the rounding of x + dx is not lost at every step. The stored quaternion is not renormalised at
+// every step (a renormalisation rounds q again, which is exactly what the compensation removes): the
+// direction cosines divide by |q|², so every result is independent of |q|, and q is brought back to
+// unit norm, with its error term, only when | |q|² − 1 | exceeds renormalise_above.
+// q_OB() reads the quaternion out normalised.
+//
 // Simulator<T, Models> runs any model set (dynamics/model_set.hpp, sim/model_sets.hpp): init(p, extra...)
 // takes the standard torques from p and each further model from `extra` (matched by type; a model of the
 // set given by neither is default-constructed, i.e. off). Models with state are integrated by the same
@@ -27,6 +34,7 @@
 #include "attsim/dynamics/attitude_dynamics.hpp"
 #include "attsim/dynamics/jacobi_integral.hpp"
 #include "attsim/dynamics/model_set.hpp"
+#include "attsim/integrators/compensated_sum.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/sim/model_sets.hpp"
@@ -62,6 +70,10 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   static constexpr int model_state_size = Models::state_size;  //!< models' variables after the attitude's 7
 
   static constexpr std::uint32_t max_steps_per_call = 1u << 24;  //!< step(n) refuses larger n
+  /// [-] bound on | |q|² − 1 | of the stored quaternion; past it, step() renormalises q. 2^-10 keeps q
+  /// far inside the range where |q|² is accurate, and RK4 on a slow attitude motion drifts |q| by less
+  /// than 1e-4 over 10^5 steps, so the renormalisation is rare.
+  static constexpr T renormalise_above = T(0.0009765625);  // 2^-10, exact in every scalar
 
   /// Validates p and the extra models and sets the simulator up; on error the simulator is left as it
   /// was. The standard torques of the set come from p, every extra model replaces the set's model of its
@@ -73,13 +85,14 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
     if ((s = validate_extras(extra...)) != Status::ok) return s;
     // p and the extras are valid: from here on nothing can fail, so the members are written in place.
     sys_.set_orbit(p.inertia, p.orbit, p.field);
-    std::apply([&](auto&... m) { (from_params(m, p), ...); }, sys_.torques.models);
+    std::apply([&](auto&... m) { (from_params<Extra...>(m, p), ...); }, sys_.torques.models);
     ((sys_.torques.template get<Extra>() = extra), ...);
     sys_.torques.prepare();
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
-    x_.setZero();
+    if constexpr (model_state_size > 0) x_.setZero();
     x_.template head<4>() = q_scaled / q_scaled.norm();
     x_.template segment<3>(4) = p.omega_BN_B;
+    e_.setZero();
     if constexpr (model_state_size > 0) {
       sys_.torques.initial_state(sys_.context(x_, p.t0), x_.data() + 7);
       this->held = 0;
@@ -102,38 +115,56 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
       faulted_ = true;
       return Status::non_finite_state;
     }
-    const State x_start = x_;
+    const State x_start = x_, e_start = e_;
     const std::uint32_t ticks_start = clock_.ticks;
+    [[maybe_unused]] std::uint32_t held_now = 0;
     for (std::uint32_t i = 0; i < n; ++i) {
-      State x_next;
-      stepper_.step(sys_, x_, clock_.time(), clock_.dt, x_next);
-      Vec4<T> q = x_next.template head<4>();
-      const T q_norm2 = q.squaredNorm();  // outside the normal range, q / |q| is zero or inaccurate
-      q *= inverse_norm(q_norm2);
-      x_next.template head<4>() = q;
-      std::uint32_t held_now = 0;
-      if constexpr (model_state_size > 0) held_now = sys_.torques.constrain(x_next.data() + 7);
-      if (!all_finite(x_next) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
+      State dx;
+      stepper_.increment(sys_, x_, clock_.time(), clock_.dt, dx);
+      compensated_add(x_, e_, dx);
+      const T q_norm2 = x_.template head<4>().squaredNorm();
+      if (!(std::fabs(q_norm2 - T(1)) <= renormalise_above)) {
+        // q and its error term are scaled together, so the compensation is kept; the products' own
+        // rounding (half an ulp) is paid once per renormalisation, which is rare. (Adding the correction
+        // q (1/|q| − 1) through the compensated sum instead cancels q to zero when |q| is far from 1.)
+        // Outside the normal range, |q|² is zero or inaccurate: that is a failure below.
+        const T inv = T(1) / std::sqrt(q_norm2);
+        x_.template head<4>() *= inv;
+        e_.template head<4>() *= inv;
+      }
+      if constexpr (model_state_size > 0) {
+        // A variable held in its domain is exact there: its error term goes.
+        const std::uint32_t h = sys_.torques.constrain(x_.data() + 7);
+        for (int k = 0; k < model_state_size; ++k)
+          if ((h >> k) & 1u) e_(7 + k) = T(0);
+        held_now |= h;
+      }
+      if (!all_finite(x_) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
         x_ = x_start;
+        e_ = e_start;
         clock_.ticks = ticks_start;
         faulted_ = true;
         return Status::non_finite_state;
       }
-      x_ = x_next;
-      if constexpr (model_state_size > 0) this->held |= held_now;
       ++clock_.ticks;
     }
+    if constexpr (model_state_size > 0) this->held |= held_now;
     return Status::ok;
   }
 
   bool initialised() const noexcept { return initialised_; }  //!< init() succeeded
   bool faulted() const noexcept { return faulted_; }          //!< a step failed since init()
 
-  Vec4<T> q_OB() const noexcept { return x_.template head<4>(); }          //!< [-] attitude of B in O
+  /// [-] attitude of B in O, unit (the stored quaternion's norm is within renormalise_above of 1).
+  Vec4<T> q_OB() const noexcept {
+    const Vec4<T> q = x_.template head<4>();
+    return q / std::sqrt(q.squaredNorm());
+  }
   Vec3<T> omega_BN_B() const noexcept { return x_.template segment<3>(4); }  //!< [rad/s] absolute rate
-  const State& state() const noexcept { return x_; }                      //!< (q_OB, omega_BN_B, models')
-  const Models& models() const noexcept { return sys_.torques; }          //!< the models as initialised
+  const State& state() const noexcept { return x_; }         //!< stored (q_OB, omega_BN_B, models')
+  const State& error_term() const noexcept { return e_; }    //!< what rounding x_ has lost
+  const Models& models() const noexcept { return sys_.torques; }  //!< the models as initialised
 
   /// Model M's state variables (model_state_size<M> of them, e.g. the rods' B_i [T]), null if it has none.
   template <typename M> const T* state_of() const noexcept {
@@ -157,7 +188,8 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   std::uint32_t ticks() const noexcept { return clock_.ticks; }           //!< [-] steps since init
   const Dynamics& dynamics() const noexcept { return sys_; }              //!< the right-hand side
 
-  Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(q_OB()); }       //!< [-] v_O = C_OB v_B
+  /// [-] v_O = C_OB v_B (from the stored quaternion: the direction cosines divide by |q|² themselves).
+  Mat3<T> C_OB() const noexcept { return dcm_from_quaternion<T>(x_.template head<4>()); }
   Vec3<T> angles() const noexcept { return angles_from_dcm<T>(C_OB()); }         //!< [rad] (α, β, γ)
 
   /// omega_BO_B [rad/s], the rate relative to the orbital frame.
@@ -206,7 +238,7 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
 
   /// Each model's torque at the current state and time [N m].
   TorqueTelemetry<Models> torques() const noexcept {
-    const TorqueContext<T> c = sys_.context(x_, time());
+    const typename Dynamics::Context c = sys_.context(x_, time());
     TorqueTelemetry<Models> out;
     sys_.torques.contributions(c, x_.data() + 7, out.each);
     // A disabled model contributes an exact zero, so this is the sum the right-hand side forms, in the
@@ -231,8 +263,9 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
     return s != Status::ok ? s : validate_extras(rest...);
   }
 
-  /// A standard torque from its member of p; any other model default-constructed.
-  template <typename M> static void from_params(M& m, const SimulatorParams<T>& p) noexcept {
+  /// A standard torque from its member of p; a model given as an extra is left for its assignment; any
+  /// other model default-constructed.
+  template <typename... Extra, typename M> static void from_params(M& m, const SimulatorParams<T>& p) noexcept {
     if constexpr (std::is_same_v<M, GravityGradient<T>>) {
       m = p.gravity_gradient;
     } else if constexpr (std::is_same_v<M, PermanentDipole<T>>) {
@@ -241,14 +274,15 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
       m = p.shell;
     } else if constexpr (std::is_same_v<M, AerodynamicDrag<T>>) {
       m = p.aero;
-    } else {
+    } else if constexpr (!(std::is_same_v<M, Extra> || ...)) {
       m = M{};
     }
   }
 
-  Dynamics sys_;                               //!< right-hand side with its parameters
-  Rk4<State> stepper_;                         //!< RK4 stage buffers
-  State x_ = State::Zero();                    //!< current (q_OB, omega_BN_B, models' variables)
+  Dynamics sys_;                      //!< right-hand side with its parameters
+  Rk4<State> stepper_;                //!< RK4 stage buffers
+  State x_ = State::Zero();           //!< current (q_OB, omega_BN_B, models'), |q|² within 1 ± renormalise_above
+  State e_ = State::Zero();           //!< error term: the state is x_ + e_ (compensated_add)
   TickClock<T> clock_;                         //!< t = t0 + ticks·dt
   bool initialised_ = false;                   //!< init() succeeded
   bool faulted_ = false;                       //!< a step failed
