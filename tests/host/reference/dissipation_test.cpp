@@ -148,7 +148,7 @@ TEST(ReferenceDissipation, TwoRodsInTheSpinPlaneSlowAMajorAxisSpinLinearlyAtNVAO
   const std::vector<Real> t = {0, 10 * turn, 110 * turn};
   ref::ReferenceOptions o;
   o.tolerance = 1e-14L;
-  const ref::ReferenceRun run = ref::propagate_reference(m, s0, t, o);
+  const ref::ReferenceRun run = ref::propagate_reference(m, s0, 0, t, o);
   const Real rate = (run.samples[1].omega_BN_B(2) - run.samples[2].omega_BN_B(2)) / (t[2] - t[1]);
   UT_PRINT(StringFromFormat("measured: spin-down %.6e rad/s^2, n V A/(2 pi I) = %.6e", double(rate),
                             double(expected)).asCharString());
@@ -164,7 +164,7 @@ TEST(ReferenceDissipation, EddyCurrentsDampThePerpendicularRateExponentiallyAndL
   m.M_eddy = {{{k, 0, 0}, {0, k, 0}, {0, 0, k}}};
   const ref::State<Real> s0 = state_with_rate(m, {0.3L, 0.1L, -0.2L});  // field along body y
   const Real tc = I / (k * B0 * B0);
-  const ref::ReferenceRun run = ref::propagate_reference(m, s0, {0, tc, 3 * tc});
+  const ref::ReferenceRun run = ref::propagate_reference(m, s0, 0, {0, tc, 3 * tc});
   for (const auto& smp : run.samples) {
     // Body components of the field: C_OB row Y (field along orbital Y).
     const attsim::Vec3<Real> e = smp.C_OB.row(1).transpose();
