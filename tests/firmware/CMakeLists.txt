@@ -6,6 +6,7 @@ set(firmware_tests
   math/quarter_wave_test
   orbit/circular_orbit_test
   field/dipole_field_test
+  field/igrf_field_test
   torques/gravity_gradient_test
   torques/permanent_dipole_test
   torques/induced_magnetization_test

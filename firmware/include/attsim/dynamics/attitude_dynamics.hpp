@@ -24,7 +24,11 @@
 
 namespace attsim {
 
-template <typename T, typename ModelSetT> struct AttitudeDynamics {
+/// FieldT is the geomagnetic field policy: DipoleField<T> (docs/model.md §4) or IgrfField<T, N>
+/// (field/igrf_field.hpp); it has set(params, orbit), orbital(u, t), orbital_and_rate(u, t, ω0, B, Ḃ),
+/// constant_in_orbit_frame() and rate_normal_is_zero (true when dB_O/dt never has a Ŷ component).
+template <typename T, typename ModelSetT, typename FieldT = DipoleField<T>> struct AttitudeDynamics {
+  using Field = FieldT;                                           //!< the field policy
   static constexpr int state_size = 7 + ModelSetT::state_size;  //!< attitude, rate and models' variables
   using State = ExtendedState<T, ModelSetT::state_size>;          //!< the integrated state
   /// What the models read: RateContext where a model of the set may need the rates, else TorqueContext.
@@ -34,16 +38,16 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
   Vec3<T> inv_inertia = Vec3<T>::Ones();  //!< [1/(kg m^2)] (1/A, 1/B, 1/C), rounded once by set_orbit
   T omega0 = T(0);                        //!< [rad/s] orbital rate ω0 = sqrt(μ/R³)
   T arg_latitude0 = T(0);                 //!< [rad] argument of latitude u at t = 0
-  DipoleField<T> field;                   //!< geomagnetic dipole on this orbit
+  FieldT field;                           //!< geomagnetic field on this orbit (the policy)
   ModelSetT torques;                     //!< the models (torques and their states)
 
   /// Sets inertia, orbit and field from their parameters (torques are set separately).
-  void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const DipoleFieldParams<T>& field_params) noexcept {
+  void set_orbit(const Vec3<T>& J, const CircularOrbit<T>& orbit, const typename FieldT::Params& field_params) noexcept {
     inertia = J;
     inv_inertia = J.cwiseInverse();
     omega0 = orbit.rate();
     arg_latitude0 = orbit.arg_latitude0;
-    field = DipoleField<T>(field_params, orbit.radius, orbit.inclination);
+    field.set(field_params, orbit);
   }
 
   /// Attitude, orbital axes, field (and, when a model needs them, rates) for state x at time t [s].
@@ -62,19 +66,19 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
       // B_B = C_OBᵀ B_O, the rows of C_OB weighted by B_O; along Ŷ only when the field is constant in O
       // (then u(t) is not needed either).
       if (field.constant_in_orbit_frame()) {
-        c.B_B = field.orbital(T(0))(1) * c.Y_B;
+        c.B_B = field.orbital(T(0), T(0))(1) * c.Y_B;
         if constexpr (ModelSetT::may_need_rates) dB_O_dt.setZero();
       } else {
         Vec3<T> B_O;
         if constexpr (ModelSetT::may_need_rates) {
           if (torques.any_rates_enabled()) {
-            field.orbital_and_rate(arg_latitude0 + omega0 * t, omega0, B_O, dB_O_dt);
+            field.orbital_and_rate(arg_latitude0 + omega0 * t, t, omega0, B_O, dB_O_dt);
           } else {
-            B_O = field.orbital(arg_latitude0 + omega0 * t);
+            B_O = field.orbital(arg_latitude0 + omega0 * t, t);
             dB_O_dt.setZero();  // not read: no model on needs the rates
           }
         } else {
-          B_O = field.orbital(arg_latitude0 + omega0 * t);
+          B_O = field.orbital(arg_latitude0 + omega0 * t, t);
         }
         c.B_B = B_O(0) * c.X_B + B_O(1) * c.Y_B + B_O(2) * c.Z_B;
       }
@@ -90,7 +94,11 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
         // dB_B/dt = C_OBᵀ dB_O/dt − omega_BO_B × B_B (the body turns under the field).
         c.omega_BN_B = x.template segment<3>(4);
         c.omega_BO_B = c.omega_BN_B - omega0 * c.Y_B;
-        c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+        if constexpr (FieldT::rate_normal_is_zero) {  // the dipole: dB_O/dt has no Ŷ component
+          c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+        } else {
+          c.dB_B_dt = dB_O_dt(0) * c.X_B + dB_O_dt(1) * c.Y_B + dB_O_dt(2) * c.Z_B - c.omega_BO_B.cross(c.B_B);
+        }
       } else {
         c.omega_BN_B.setZero();
         c.omega_BO_B.setZero();
@@ -105,8 +113,8 @@ template <typename T, typename ModelSetT> struct AttitudeDynamics {
   Vec3<T> field_body(const State& x, T t) const noexcept {
     const Mat3<T> C_OB = dcm_from_quaternion<T>(x.template head<4>());
     const Vec3<T> X_B = C_OB.row(0).transpose(), Y_B = C_OB.row(1).transpose(), Z_B = C_OB.row(2).transpose();
-    if (field.constant_in_orbit_frame()) return field.orbital(T(0))(1) * Y_B;
-    const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t);
+    if (field.constant_in_orbit_frame()) return field.orbital(T(0), T(0))(1) * Y_B;
+    const Vec3<T> B_O = field.orbital(arg_latitude0 + omega0 * t, t);
     return B_O(0) * X_B + B_O(1) * Y_B + B_O(2) * Z_B;
   }
 

@@ -10,16 +10,16 @@
 
 namespace attsim {
 
-template <typename T, typename ModelSetT>
-inline bool jacobi_integral_defined(const AttitudeDynamics<T, ModelSetT>& sys) noexcept {
+template <typename T, typename ModelSetT, typename FieldT>
+inline bool jacobi_integral_defined(const AttitudeDynamics<T, ModelSetT, FieldT>& sys) noexcept {
   return sys.torques.all_enabled_conservative() &&
          (!sys.torques.any_magnetic_enabled() || sys.field.constant_in_orbit_frame());
 }
 
 /// E [J] at state x and time t (t only matters through the field, which E requires to be constant).
-template <typename T, typename ModelSetT>
-inline T jacobi_integral(const AttitudeDynamics<T, ModelSetT>& sys,
-                         const typename AttitudeDynamics<T, ModelSetT>::State& x, T t) noexcept {
+template <typename T, typename ModelSetT, typename FieldT>
+inline T jacobi_integral(const AttitudeDynamics<T, ModelSetT, FieldT>& sys,
+                         const typename AttitudeDynamics<T, ModelSetT, FieldT>::State& x, T t) noexcept {
   const auto c = sys.context(x, t);
   const Vec3<T> w_rel = sys.relative_rate(x, c);
   const T kinetic = T(0.5) * w_rel.dot(sys.inertia.cwiseProduct(w_rel));

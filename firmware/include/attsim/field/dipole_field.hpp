@@ -12,6 +12,7 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
+#include "attsim/orbit/circular_orbit.hpp"
 
 namespace attsim {
 
@@ -27,9 +28,27 @@ template <typename T> struct DipoleFieldParams {
 };
 
 /// The dipole evaluated on one orbit: magnitudes and trigonometry of i are computed once at set-up.
+/// It is the default field policy of AttitudeDynamics (the calls taking a time t are that interface;
+/// the dipole does not depend on t; field/igrf_field.hpp is the other policy).
 template <typename T> class DipoleField {
  public:
+  using Params = DipoleFieldParams<T>;  //!< the policy's parameters (SimulatorParams::field)
+  static constexpr bool rate_normal_is_zero = true;  //!< dB_O/dt has no Ŷ component (B_Y = B0 cos i)
+
   DipoleField() = default;
+
+  /// The policy's set-up: the dipole on `orbit` (radius and inclination).
+  void set(const Params& p, const CircularOrbit<T>& orbit) noexcept {
+    *this = DipoleField(p, orbit.radius, orbit.inclination);
+  }
+
+  /// B_O [T] at argument of latitude u [rad]; the time [s] is not read.
+  Vec3<T> orbital(T u, T /*t*/) const noexcept { return orbital(u); }
+
+  /// orbital_and_rate(u, omega0, ...); the time [s] is not read.
+  void orbital_and_rate(T u, T /*t*/, T omega0, Vec3<T>& B_O, Vec3<T>& dB_O_dt) const noexcept {
+    orbital_and_rate(u, omega0, B_O, dB_O_dt);
+  }
 
   /// Precomputes B0 = B_e (R_ref/R)³ and sin i, cos i for the given orbit radius [m] and inclination [rad].
   DipoleField(const DipoleFieldParams<T>& p, T radius, T inclination) noexcept

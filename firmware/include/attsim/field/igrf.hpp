@@ -74,6 +74,22 @@ template <typename T, int N> class Igrf {
     return Status::ok;
   }
 
+  /// Replaces the epoch's coefficient (n, m) by g_nm = g, h_nm = h [nT] (h ignored for m = 0): a
+  /// custom or truncated model, e.g. the axial dipole of g10 alone. 1 ≤ n ≤ N, 0 ≤ m ≤ n, else nothing.
+  void set_coefficient(int n, int m, T g_nT, T h_nT) noexcept {
+    if (n < 1 || n > N || m < 0 || m > n) return;
+    const T f = schmidt_scale(n, m) * T(1e-9);
+    Term& term = terms_[static_cast<std::size_t>(index(n, m))];
+    term.g = f * g_nT;
+    term.h = m == 0 ? T(0) : f * h_nT;
+  }
+
+  /// The epoch's g_nm [nT] (0 outside 1 ≤ n ≤ N, 0 ≤ m ≤ n).
+  T g_nT(int n, int m) const noexcept {
+    if (n < 1 || n > N || m < 0 || m > n) return T(0);
+    return terms_[static_cast<std::size_t>(index(n, m))].g / (schmidt_scale(n, m) * T(1e-9));
+  }
+
   /// The epoch of the coefficients [yr] (0 before init).
   T epoch() const noexcept { return epoch_; }
 

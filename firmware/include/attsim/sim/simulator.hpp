@@ -61,11 +61,13 @@ template <bool> struct HeldMask {
 template <> struct HeldMask<false> {};
 }  // namespace detail
 
-template <typename T, typename Models = StandardModels<T>>
+template <typename T, typename Models = StandardModels<T>, typename Field = DipoleField<T>>
 class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
  public:
   using ModelSetType = Models;                     //!< the model set
-  using Dynamics = AttitudeDynamics<T, Models>;     //!< the right-hand side
+  using FieldType = Field;                          //!< the field policy (DipoleField, IgrfField)
+  using FieldParams = typename Field::Params;       //!< its parameters: p.field for the dipole, else an extra
+  using Dynamics = AttitudeDynamics<T, Models, Field>;  //!< the right-hand side
   using State = typename Dynamics::State;           //!< (q_OB, omega_BN_B, models' variables)
   static constexpr int model_state_size = Models::state_size;  //!< models' variables after the attitude's 7
 
@@ -77,16 +79,23 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
 
   /// Validates p and the extra models and sets the simulator up; on error the simulator is left as it
   /// was. The standard torques of the set come from p, every extra model replaces the set's model of its
-  /// type, the others are default-constructed (off).
+  /// type, the others are default-constructed (off). A field policy other than the dipole takes its
+  /// parameters (FieldParams, e.g. IgrfFieldParams: RAAN, epoch) as one more extra, default-constructed
+  /// when not given; the dipole's are p.field.
   template <typename... Extra> Status init(const SimulatorParams<T>& p, const Extra&... extra) noexcept {
-    static_assert((Models::template contains<Extra>() && ...), "every extra model must be in the set");
+    static_assert(((Models::template contains<Extra>() || is_field_params<Extra>) && ...),
+                  "every extra must be a model of the set or the field policy's parameters");
     Status s = validate(p);
     if (s != Status::ok) return s;
     if ((s = validate_extras(extra...)) != Status::ok) return s;
     // p and the extras are valid: from here on nothing can fail, so the members are written in place.
-    sys_.set_orbit(p.inertia, p.orbit, p.field);
+    if constexpr (std::is_same_v<FieldParams, DipoleFieldParams<T>>) {
+      sys_.set_orbit(p.inertia, p.orbit, p.field);
+    } else {
+      sys_.set_orbit(p.inertia, p.orbit, field_params_of(extra...));
+    }
     std::apply([&](auto&... m) { (from_params<Extra...>(m, p), ...); }, sys_.torques.models);
-    ((sys_.torques.template get<Extra>() = extra), ...);
+    (assign_extra(extra), ...);
     sys_.torques.prepare();
     const Vec4<T> q_scaled = p.q_OB / p.q_OB.cwiseAbs().maxCoeff();
     if constexpr (model_state_size > 0) x_.setZero();
@@ -255,6 +264,27 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
     static_assert(Models::template contains<M>(), "the model set has no such command input (use ClosedLoopModels)");
     if (!initialised_) return Status::not_initialised;
     return sys_.torques.template get<M>().command(v);
+  }
+
+  /// True for the field policy's parameters (an extra that is not a model).
+  template <typename E>
+  static constexpr bool is_field_params = std::is_same_v<E, FieldParams> && !std::is_same_v<FieldParams, DipoleFieldParams<T>>;
+
+  /// The field parameters among the extras (the first given), default-constructed when none is.
+  static FieldParams field_params_of() noexcept { return FieldParams{}; }
+  template <typename E, typename... Rest>
+  static FieldParams field_params_of(const E& e, const Rest&... rest) noexcept {
+    if constexpr (is_field_params<E>) {
+      return e;
+    } else {
+      static_cast<void>(e);
+      return field_params_of(rest...);
+    }
+  }
+
+  /// An extra model replaces the set's model of its type (the field's parameters were used by set_orbit).
+  template <typename E> void assign_extra(const E& e) noexcept {
+    if constexpr (!is_field_params<E>) sys_.torques.template get<E>() = e;
   }
 
   static Status validate_extras() noexcept { return Status::ok; }
