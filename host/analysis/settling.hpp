@@ -83,13 +83,13 @@ std::array<double, 3> settle_target_B(const SettleCriterion& c, const std::array
 double settle_angle_rad(const SettleCriterion& c, const std::array<std::array<double, 3>, 3>& C_OB,
                         const std::array<double, 3>& B_B);
 
-/// The settle angle [rad] at a simulator's current state: its C_OB, and the dipole field at its time
+/// The settle angle [rad] at a simulator's current state: its C_OB, and its field policy's field at its time
 /// rotated into body axes (computed from the field model, so it is defined whether or not a magnetic
 /// torque is on). Sim is any attsim::Simulator<T, ...>.
 template <typename Sim> double settle_angle_rad(const SettleCriterion& c, const Sim& sim) {
   const auto& sys = sim.dynamics();
   const auto C = sim.C_OB();
-  const auto B_O = sys.field.orbital(sys.arg_latitude0 + sys.omega0 * sim.time());
+  const auto B_O = sys.field.orbital(sys.arg_latitude0 + sys.omega0 * sim.time(), sim.time());
   std::array<std::array<double, 3>, 3> C_OB{};
   std::array<double, 3> B_B{};
   for (int i = 0; i < 3; ++i)

@@ -103,8 +103,9 @@ RunOutcome run_scenario_with(const host::Scenario& s, const SettleSpec& settle, 
 /// is polled between reports; sink(sim) sees the simulator at every report, time 0 included.
 template <typename T, typename Sink>
 RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
-  if (s.passive.any()) return run_scenario_with<host::PassiveSimulator<T>>(s, settle, stop, sink);
-  return run_scenario_with<Simulator<T>>(s, settle, stop, sink);
+  return host::with_scenario_simulator<T>(s, [&](auto tag) {
+    return run_scenario_with<typename decltype(tag)::type>(s, settle, stop, sink);
+  });
 }
 
 /// run_scenario_as in the scenario's scalar, without a sink.

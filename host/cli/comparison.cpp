@@ -36,10 +36,11 @@ std::vector<reference::Real> report_times(const host::Scenario& s) {
 reference::ReferenceRun checked_reference(const host::Scenario& s, const reference::ReferenceOptions& options,
                                           ReferenceCheck& check) {
   const std::vector<reference::Real> times = report_times(s);
-  reference::ReferenceRun run = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, times, options);
+  const IgrfFieldParams<double>* igrf = s.field.is_igrf() ? &s.field.igrf : nullptr;  // the same field as the firmware
+  reference::ReferenceRun run = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, igrf, times, options);
   reference::ReferenceOptions tight = options;
   tight.tolerance = options.tolerance / 100;
-  const reference::ReferenceRun fine = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, times, tight);
+  const reference::ReferenceRun fine = reference::propagate_reference(s.params, s.passive.rods, s.passive.eddy, igrf, times, tight);
   check = ReferenceCheck{};
   check.tolerance = static_cast<double>(options.tolerance);
   check.wall_time_s = run.wall_time_s;

@@ -78,8 +78,9 @@ FirmwareRunStatus run_firmware_with(const host::Scenario& s, Sink&& sink, Progre
 /// progress(done_steps, total_steps) after each block.
 template <typename T, typename Sink, typename Progress>
 FirmwareRunStatus run_firmware(const host::Scenario& s, Sink&& sink, Progress&& progress) {
-  if (s.passive.any()) return run_firmware_with<host::PassiveSimulator<T>>(s, sink, progress);
-  return run_firmware_with<Simulator<T>>(s, sink, progress);
+  return host::with_scenario_simulator<T>(s, [&](auto tag) {
+    return run_firmware_with<typename decltype(tag)::type>(s, sink, progress);
+  });
 }
 
 /// run_firmware without progress reports.

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdio>
+#include <type_traits>
 
 #include "attsim/core/constants.hpp"
 #include "attsim/sim/model_sets.hpp"
@@ -36,13 +37,15 @@ template <typename Sim> void write_trajectory_row(std::FILE* f, const Sim& sim) 
                double(a(0)) * r2d, digits, double(a(1)) * r2d, digits, double(a(2)) * r2d, digits, double(w(0)),
                digits, double(w(1)), digits, double(w(2)));
   T e = T(0);
+  // In the IGRF field (a policy other than the dipole) E is not defined: the column stays empty.
+  constexpr bool energy_column = std::is_same_v<typename Sim::FieldType, DipoleField<T>>;
   if constexpr (Sim::model_state_size > 0) {
-    if (sim.conservative_energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+    if (energy_column && sim.conservative_energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
     using Rods = HysteresisRods<T, host::kMaxRods>;
     const T* B = sim.template state_of<Rods>();
     for (int i = 0; i < sim.models().template get<Rods>().count; ++i) std::fprintf(f, ",%.*g", digits, double(B[i]));
   } else {
-    if (sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
+    if (energy_column && sim.energy(e) == Status::ok) std::fprintf(f, "%.*g", digits, double(e));
   }
   std::fputc('\n', f);
 }

@@ -17,8 +17,10 @@
 #include <cmath>
 #include <cstddef>
 
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "reference/reference_dissipation.hpp"
+#include "reference/reference_igrf.hpp"
 #include "reference/reference_torques.hpp"
 
 namespace attsim::host::reference {
@@ -61,6 +63,16 @@ template <typename Real> struct ReferenceModel {
   std::size_t n_rods = 0;      //!< rods in use
   bool eddy = false;           //!< eddy-current damping on/off
   Mat<Real> M_eddy{};          //!< [S m^4] eddy-current tensor, body axes
+  bool igrf = false;           //!< the field is IGRF-14 (geo), not the aligned dipole
+  ReferenceIgrf<Real> geo;     //!< the reference's own IGRF on this orbit (reference_igrf.hpp)
+
+  /// Switches the field to IGRF-14 of f (degree, epoch, RAAN, ERA at t = 0) on p's orbit.
+  void set_igrf(const SimulatorParams<double>& p, const IgrfFieldParams<double>& f) {
+    igrf = true;
+    const int degree = f.max_degree > 0 && f.max_degree < 13 ? f.max_degree : 13;
+    geo = ReferenceIgrf<Real>(degree, Real(f.epoch), Real(p.orbit.radius), Real(p.orbit.inclination), Real(f.raan),
+                              Real(f.era_at_epoch));
+  }
 
   /// The model of simulator parameters p (units as in SimulatorParams: SI, radians).
   static ReferenceModel from_params(const SimulatorParams<double>& p) {
@@ -141,6 +153,7 @@ template <typename Real> struct ReferenceModel {
 
   /// Ḃ_O [T/s] at time t, the rate of the orbital components of the field.
   Vec<Real> field_rate_orbital(Real t) const {
+    if (igrf) return geo.orbital_rate(u0, omega0, t);
     const Real u = u0 + omega0 * t;
     const Real k = field_scale * sin_i * omega0;
     return {-k * std::sin(u), Real(0), Real(-2) * k * std::cos(u)};
@@ -163,6 +176,7 @@ template <typename Real> struct ReferenceModel {
 
   /// B_O [T] at time t: B_e (R_ref/R)³ (sin i cos u, cos i, −2 sin i sin u), u = u0 + ω0 t.
   Vec<Real> field_orbital(Real t) const {
+    if (igrf) return geo.orbital(u0 + omega0 * t, t);
     const Real u = u0 + omega0 * t;
     return {field_scale * sin_i * std::cos(u), field_scale * cos_i, Real(-2) * field_scale * sin_i * std::sin(u)};
   }
@@ -221,7 +235,7 @@ template <typename Real> struct ReferenceModel {
   /// constant in O (sin i = 0).
   bool jacobi_defined() const {
     if (commanded_dipole() || commanded_torque()) return false;  // the commands are inputs
-    return !dissipative() && (!magnetic() || std::fabs(sin_i) < Real(1e-15));
+    return !dissipative() && (!magnetic() || (!igrf && std::fabs(sin_i) < Real(1e-15)));
   }
 
   /// The Jacobi integral E [J] of docs/model.md §5 (only the enabled torques' potentials; rods and eddy

@@ -117,7 +117,14 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
                                  const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
+  return propagate_reference(p, rods, eddy, nullptr, times, options);
+}
+
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const IgrfFieldParams<double>* igrf,
+                                 const std::vector<Real>& times, const ReferenceOptions& options) {
   ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);
+  if (igrf) model.set_igrf(p, *igrf);
   std::array<Real, max_rods> B0{};
   std::array<bool, max_rods> has_B0{};
   if (rods.enabled) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "attsim/core/types.hpp"
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "attsim/torques/eddy_current_damping.hpp"
 #include "attsim/torques/hysteresis_rods.hpp"
@@ -77,6 +78,12 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
 ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
                                  const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
+
+/// The same in the IGRF-14 field of igrf (its epoch, RAAN, Earth angle at t = 0 and degree), evaluated by
+/// the reference's own code (reference_igrf.hpp); igrf null is the aligned dipole of p.field.
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+                                 const EddyCurrentDamping<double>& eddy, const IgrfFieldParams<double>* igrf,
+                                 const std::vector<Real>& times, const ReferenceOptions& options = {});
 
 template <typename R> struct ReferenceModel;
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/param_list.h"
 #include "attsim/sim/simulator_params.hpp"
 #include "attsim/torques/eddy_current_damping.hpp"
@@ -82,6 +83,16 @@ template <typename To, typename From> EddyCurrentDamping<To> eddy_cast(const Edd
   q.enabled = e.enabled;
   q.M = e.M.unaryExpr(&scalar_cast<To, From>);
   return q;
+}
+
+/// The IGRF policy's parameters rounded once to To (the degree as it is).
+template <typename To, typename From> IgrfFieldParams<To> igrf_cast(const IgrfFieldParams<From>& f) {
+  IgrfFieldParams<To> o;
+  o.raan = scalar_cast<To>(f.raan);
+  o.epoch = scalar_cast<To>(f.epoch);
+  o.era_at_epoch = scalar_cast<To>(f.era_at_epoch);
+  o.max_degree = f.max_degree;
+  return o;
 }
 
 }  // namespace attsim::host

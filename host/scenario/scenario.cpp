@@ -9,6 +9,8 @@ namespace attsim::host {
 
 const char* scalar_name(Scalar s) noexcept { return s == Scalar::float32 ? "float" : "double"; }
 
+const char* field_model_name(FieldModel m) noexcept { return m == FieldModel::igrf ? "igrf" : "dipole"; }
+
 std::uint64_t total_steps(const Scenario& s) noexcept {
   return static_cast<std::uint64_t>(std::llround(s.run.duration / s.params.dt));
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "attsim/torques/eddy_current_damping.hpp"
 #include "attsim/torques/hysteresis_rods.hpp"
@@ -49,6 +50,27 @@ struct PassiveMagnetics {
   bool any() const noexcept { return (rods.enabled && rods.count > 0) || eddy.enabled; }
 };
 
+/// Which geomagnetic field the dynamics use ([field] model).
+enum class FieldModel { dipole, igrf };
+
+/// "dipole" or "igrf".
+const char* field_model_name(FieldModel m) noexcept;
+
+/// Highest IGRF degree a scenario may ask for (the host runs IgrfField<T, 13>, truncated at `degree`).
+inline constexpr int kMaxIgrfDegree = 13;
+
+/// The field of the dynamics and what IGRF needs beyond the circular orbit (docs/field.md).
+struct GeoField {
+  FieldModel model = FieldModel::dipole;  //!< [field] model ("dipole" when absent)
+  int degree = kMaxIgrfDegree;            //!< [field] degree, 1..13 (IGRF only)
+  bool degree_given = false;              //!< `degree` was in the file (printed back then)
+  double raan_deg = 0.0;                  //!< [deg] orbit.raan_deg as written (optional, 0)
+  bool raan_given = false;                //!< orbit.raan_deg was in the file
+  std::string epoch;                      //!< run.epoch as written (ISO 8601 UTC), "" when absent
+  IgrfFieldParams<double> igrf;           //!< Ω [rad], decimal year, ERA at t = 0 [rad], degree
+  bool is_igrf() const noexcept { return model == FieldModel::igrf; }  //!< the IGRF policy runs
+};
+
 /// The optional [settle] table (attsim settle); absent entries take the defaults of the analysis.
 struct SettleSettings {
   bool has_body_axis = false;              //!< body_axis given (default: the magnet's direction)
@@ -86,6 +108,7 @@ struct Scenario {
   SimulatorParams<double> params;  //!< firmware parameters, SI (params.dt is [run] step)
   RunSettings run;                 //!< [run]
   PassiveMagnetics passive;        //!< hysteresis rods and eddy currents (the passive-magnetic set)
+  GeoField field;                  //!< [field] model, orbit.raan_deg, run.epoch
   SettleSettings settle;           //!< [settle]
   ScenarioForm form;               //!< how the file wrote its alternatives
   std::string source;              //!< file name, or "<default>"

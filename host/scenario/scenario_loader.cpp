@@ -30,6 +30,7 @@
 #include "scenario/run_limits.hpp"
 #include "scenario/scenario_table.hpp"
 #include "status_message.hpp"
+#include "utc_epoch.hpp"
 
 namespace attsim::host {
 namespace {
@@ -322,7 +323,7 @@ void read_satellite(Context& ctx, TableReader& root, Scenario& sc) {
 
 void read_orbit(Context& ctx, TableReader& root, Scenario& sc) {
   TableReader t(ctx, root.required_subtable("orbit"), "orbit",
-                {"altitude", "radius", "inclination_deg", "arg_latitude_deg", "mu"});
+                {"altitude", "radius", "inclination_deg", "arg_latitude_deg", "mu", "raan_deg"});
   SimulatorParams<double>& p = sc.params;
   sc.form.orbit_by_altitude = t.one_of("altitude", "radius");
   if (sc.form.orbit_by_altitude) {
@@ -338,14 +339,34 @@ void read_orbit(Context& ctx, TableReader& root, Scenario& sc) {
   p.orbit.inclination = sc.form.inclination_deg * deg;
   p.orbit.arg_latitude0 = sc.form.arg_latitude_deg * deg;
   p.orbit.mu = t.number_or("mu", Constants<double>::earth_mu);
+  sc.field.raan_given = t.has("raan_deg");
+  sc.field.raan_deg = t.number_or("raan_deg", 0.0);
+  sc.field.igrf.raan = sc.field.raan_deg * deg;
 }
 
 void read_field(Context& ctx, TableReader& root, Scenario& sc) {
   const toml::table* f = root.subtable("field");
   if (!f) return;  // IGRF-2020 dipole defaults
-  TableReader t(ctx, *f, "field", {"equatorial_T", "reference_radius"});
+  TableReader t(ctx, *f, "field", {"equatorial_T", "reference_radius", "model", "degree"});
   sc.params.field.equatorial = t.number_or("equatorial_T", Constants<double>::dipole_equatorial_field);
   sc.params.field.reference_radius = t.number_or("reference_radius", Constants<double>::dipole_reference_radius);
+  const std::string model = t.string_or("model", "dipole");
+  if (model == "dipole") {
+    sc.field.model = FieldModel::dipole;
+  } else if (model == "igrf") {
+    sc.field.model = FieldModel::igrf;
+  } else {
+    ctx.fail_key("field.model", "expected \"dipole\" or \"igrf\", got \"" + model + "\"");
+  }
+  if (t.has("degree")) {
+    const double n = t.number("degree");
+    if (!sc.field.is_igrf()) ctx.fail_key("field.degree", "only with model = \"igrf\" (the dipole has no degree)");
+    if (!(n >= 1.0 && n <= kMaxIgrfDegree && n == std::floor(n)))
+      ctx.fail_key("field.degree", "expected a whole number 1 to 13, got " + format_number(n));
+    sc.field.degree = static_cast<int>(n);
+    sc.field.degree_given = true;
+  }
+  sc.field.igrf.max_degree = sc.field.degree;
 }
 
 void read_shell(Context& ctx, const toml::table& s, Scenario& sc) {
@@ -540,7 +561,9 @@ void read_initial(Context& ctx, TableReader& root, Scenario& sc) {
 }
 
 void read_run(Context& ctx, TableReader& root, Scenario& sc) {
-  TableReader t(ctx, root.required_subtable("run"), "run", {"step", "duration", "output_every", "scalar"});
+  const toml::table& run = root.required_subtable("run");
+  TableReader t(ctx, run, "run", {"step", "duration", "output_every", "scalar", "epoch"});
+  if (!t.has("epoch")) ctx.remember("run.epoch", run.source());  // a missing epoch is reported at [run]
   sc.params.dt = t.number("step");
   sc.run.duration = t.number("duration");
   sc.run.output_every = t.number("output_every");
@@ -551,6 +574,30 @@ void read_run(Context& ctx, TableReader& root, Scenario& sc) {
     sc.run.scalar = Scalar::float32;
   } else {
     ctx.fail_key("run.scalar", "expected \"double\" or \"float\", got \"" + scalar + "\"");
+  }
+  if (t.has("epoch")) {
+    sc.field.epoch = t.string_or("epoch", "");
+    UtcEpoch e;
+    std::string why;
+    if (!parse_utc_epoch(sc.field.epoch, e, why)) ctx.fail_key("run.epoch", why);
+    // t = 0 is the epoch: the coefficients' decimal year and the Earth rotation angle there (UT1 ≈ UTC).
+    sc.field.igrf.epoch = e.decimal_year();
+    const double days = e.days_since_j2000(), whole = std::floor(days);
+    sc.field.igrf.era_at_epoch =
+        static_cast<double>(earth_rotation_angle<long double>(static_cast<long>(whole), static_cast<long double>(days - whole)));
+  }
+}
+
+/// The IGRF field's own requirements: an epoch, inside the model's years.
+void check_field(const Context& ctx, const Scenario& sc) {
+  if (!sc.field.is_igrf()) return;
+  if (sc.field.epoch.empty())
+    ctx.fail_key("run.epoch", "missing: [field] model = \"igrf\" needs the epoch of t = 0 "
+                                                    "(ISO 8601 UTC, e.g. \"2026-03-20T12:00:00Z\")");
+  const Status st = sc.field.igrf.validate();
+  if (st != Status::ok) {
+    ctx.fail_key("run.epoch", "decimal year " + format_number(sc.field.igrf.epoch) + ": " + status_message(st) + " (" +
+                                  status_name(st) + ")");
   }
 }
 
@@ -661,6 +708,7 @@ Scenario read_root(Context& ctx, const toml::table& root_table, std::string_view
   read_run(ctx, root, sc);
   read_settle(ctx, root, sc);
   validate_with_firmware(ctx, sc);
+  check_field(ctx, sc);
   check_run(ctx, sc);
   check_rod_step(ctx, sc);
   return sc;

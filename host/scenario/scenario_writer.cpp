@@ -66,9 +66,15 @@ std::string scenario_to_toml(const Scenario& sc) {
   o << line("inclination_deg", num(f.inclination_deg), "deg");
   o << line("arg_latitude_deg", num(f.arg_latitude_deg), "deg, u at t = 0");
   o << line("mu", num(p.orbit.mu), "m^3/s^2 (optional)");
+  const GeoField& g = sc.field;
+  if (g.raan_given || g.is_igrf()) o << line("raan_deg", num(g.raan_deg), "deg, right ascension of the node (optional, 0)");
   o << "\n[field]                                  # centred aligned dipole (optional table and keys)\n";
   o << line("equatorial_T", num(p.field.equatorial), "T, B_e");
   o << line("reference_radius", num(p.field.reference_radius), "m, R_ref");
+  if (g.is_igrf()) {
+    o << line("model", "\"igrf\"", "\"dipole\" (the aligned dipole above) or \"igrf\" (IGRF-14; needs run.epoch)");
+    if (g.degree_given) o << line("degree", std::to_string(g.degree), "1 to 13 (optional, 13)");
+  }
   o << "\n[torques]\n";
   o << line("gravity_gradient", p.gravity_gradient.enabled ? "true" : "false");
   o << "# A torque table that is absent is off; `enabled = false` (optional) in one switches it off too.\n";
@@ -142,6 +148,7 @@ std::string scenario_to_toml(const Scenario& sc) {
   o << line("duration", num(sc.run.duration), "s, a whole number of output intervals");
   o << line("output_every", num(sc.run.output_every), "s, a whole number of steps");
   o << line("scalar", std::string("\"") + scalar_name(sc.run.scalar) + "\"", "\"double\" or \"float\" (optional, double)");
+  if (!g.epoch.empty()) o << line("epoch", "\"" + g.epoch + "\"", "ISO 8601 UTC at t = 0 (required with [field] model = \"igrf\")");
   const SettleSettings& st = sc.settle;
   if (st.present) {
     o << "\n[settle]                                 # attsim settle (optional table and keys)\n";

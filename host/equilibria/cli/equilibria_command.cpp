@@ -34,6 +34,9 @@ void run_equilibria(const EquilibriaOptions& o) {
   if (o.starts < 8 || o.starts > 1000000) fail("equilibria", "--starts must lie in [8, 1000000]");
   if (!(o.orbits > 0.0 && o.orbits <= 1000.0)) fail("equilibria", "--orbits must lie in (0, 1000]");
   const host::Scenario s = load_scenario_or_fail("equilibria", o.scenario);
+  if (s.field.is_igrf())
+    fail("equilibria", s.source + ": field.model = \"igrf\": relative equilibria need the aligned dipole, "
+                                  "constant in the orbital frame (use field.model = \"dipole\")");
   equilibria::FinderOptions fo;
   fo.starts = o.starts;
   fo.max_starts = std::max(fo.max_starts, 16 * o.starts);

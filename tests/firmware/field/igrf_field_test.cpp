@@ -200,3 +200,22 @@ TEST(IgrfSimulator, RodsAndEddyCurrentsRunOnTheIgrfFieldRate) {
   const Vec3<double> expected = sim.C_OB().transpose() * fd_O - c.omega_BO_B.cross(c.B_B);
   CHECK((c.dB_B_dt - expected).norm() < 1e-6 * (sys.omega0 * c.B_B.norm()));
 }
+
+TEST(IgrfField, MaxDegreeTruncatesToTheLowerDegreeModel) {
+  attsim::test::Random rng(18);
+  for (int k = 0; k < 50; ++k) {
+    const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
+    IgrfFieldParams<double> p;
+    p.raan = rng.uniform(0.0, 6.0);
+    p.epoch = rng.uniform(1950.0, 2030.0);
+    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    IgrfField<double, 4> low;
+    low.set(p, orbit);
+    p.max_degree = 4;
+    IgrfField<double, 13> high;
+    high.set(p, orbit);
+    const double u = rng.uniform(-4.0, 4.0), t = rng.uniform(0.0, 1e5);
+    const Vec3<double> a = low.orbital(u, t), b = high.orbital(u, t);
+    CHECK((a - b).norm() <= 1e-15 * a.norm());
+  }
+}

@@ -8,3 +8,6 @@ target_compile_definitions(host_reference_firmware_agreement_test PRIVATE
 attsim_add_test(host_reference_closed_loop_agreement_test closed_loop_agreement_test.cpp
                 ${PROJECT_SOURCE_DIR}/tests/support/bdot.c LIBS attsim_host_reference)
 attsim_add_test(host_reference_dissipation_test dissipation_test.cpp LIBS attsim_host_reference)
+attsim_add_test(host_reference_igrf_agreement_test igrf_agreement_test.cpp LIBS attsim_host_cli)
+target_compile_definitions(host_reference_igrf_agreement_test PRIVATE
+  ATTSIM_AGREEMENT_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

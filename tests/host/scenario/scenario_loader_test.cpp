@@ -334,3 +334,53 @@ TEST(ScenarioLoaderPassive, ATooCoarseStepForTheRodsNamesRunStepAndTheStepItSugg
   const LoadResult ok = load(fixed);
   CHECK_TEXT(ok.ok(), ok.error.c_str());
 }
+
+TEST_GROUP(ScenarioLoaderIgrf){};
+
+namespace {
+std::string igrf_text(const std::string& epoch, const std::string& field_extra = "") {
+  std::string s = default_text();
+  s.insert(s.find("\n[field]"), "\nraan_deg = 75.0");
+  s.insert(s.find("\n[torques]"), "model = \"igrf\"\n" + field_extra);
+  s += "epoch = \"" + epoch + "\"\n";
+  return s;
+}
+}  // namespace
+
+TEST(ScenarioLoaderIgrf, RaanEpochAndEarthAngleAreReadAndThePrintedScenarioLoadsBackTheSame) {
+  // J2000.0 itself: 2000-01-01 12:00 UTC, θ = 2π · 0.7790572732640 (IERS 2010 eq. 5.15 at D = 0).
+  const LoadResult r = load(igrf_text("2000-01-01T12:00:00Z", "degree = 8\n"));
+  CHECK_TEXT(r.ok(), r.error.c_str());
+  const auto& g = r.scenario->field;
+  CHECK(g.is_igrf());
+  LONGS_EQUAL(8, g.degree);
+  LONGS_EQUAL(8, g.igrf.max_degree);
+  DOUBLES_EQUAL(75.0 * M_PI / 180.0, g.igrf.raan, 1e-15);
+  DOUBLES_EQUAL(2000.0 + 0.5 / 366.0, g.igrf.epoch, 1e-12);  // noon of day 1 of a leap year
+  DOUBLES_EQUAL(2.0 * M_PI * 0.7790572732640, g.igrf.era_at_epoch, 1e-12);
+  const std::string printed = scenario_to_toml(*r.scenario);
+  const LoadResult again = load(printed);
+  CHECK_TEXT(again.ok(), again.error.c_str());
+  STRCMP_EQUAL(printed.c_str(), scenario_to_toml(*again.scenario).c_str());
+  CHECK(same_params(r.scenario->params, again.scenario->params));
+  CHECK(again.scenario->field.igrf.epoch == g.igrf.epoch && again.scenario->field.igrf.era_at_epoch == g.igrf.era_at_epoch &&
+        again.scenario->field.igrf.raan == g.igrf.raan && again.scenario->field.degree == 8);
+}
+
+TEST(ScenarioLoaderIgrf, TheEarthAngleAdvancesOneSiderealTurnPerSiderealDay) {
+  // Six hours later the ERA has grown by 2π · 1.00273781191135448 / 4 (mod 2π).
+  const LoadResult a = load(igrf_text("2026-03-20T00:00:00Z")), b = load(igrf_text("2026-03-20T06:00:00"));
+  CHECK_TEXT(a.ok() && b.ok(), (a.error + b.error).c_str());
+  const double d = std::remainder(b.scenario->field.igrf.era_at_epoch - a.scenario->field.igrf.era_at_epoch -
+                                      2.0 * M_PI * 1.00273781191135448 / 4.0, 2.0 * M_PI);
+  DOUBLES_EQUAL(0.0, d, 1e-10);
+  LONGS_EQUAL(13, a.scenario->field.igrf.max_degree);  // degree absent: all 13
+}
+
+TEST(ScenarioLoaderIgrf, TheDipoleDefaultPrintsNoneOfTheNewKeys) {
+  const std::string text = default_text();
+  CHECK(text.find("raan_deg") == std::string::npos);
+  CHECK(text.find("model") == std::string::npos);
+  CHECK(text.find("epoch") == std::string::npos);
+  CHECK(!load(text).scenario->field.is_igrf());
+}

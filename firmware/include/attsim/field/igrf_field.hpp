@@ -38,6 +38,7 @@ template <typename T> struct IgrfFieldParams {
   T raan = T(0);          //!< [rad] Ω, right ascension of the ascending node (constant: no J2 drift)
   T epoch = T(2025);      //!< [yr] decimal year (UTC) at t = 0; the coefficients are formed for it
   T era_at_epoch = T(0);  //!< [rad] Earth rotation angle θ at t = 0 (earth_rotation_angle, UT1 ≈ UTC)
+  int max_degree = 0;     //!< [-] degrees above it are zeroed at set-up (0: all the policy's N; cost stays N's)
 
   /// non_finite_parameter, or epoch_out_of_range outside IGRF-14's 1900.0 … 2030.0.
   Status validate() const noexcept {
@@ -62,6 +63,8 @@ template <typename T, int N = 13> class IgrfField {
   /// Sets the orbit and the epoch; p must have validated (the coefficients are formed here, once).
   void set(const Params& p, const CircularOrbit<T>& orbit) noexcept {
     static_cast<void>(model_.init(p.epoch));
+    for (int n = p.max_degree > 0 ? p.max_degree + 1 : N + 1; n <= N; ++n)
+      for (int m = 0; m <= n; ++m) model_.set_coefficient(n, m, T(0), T(0));
     radius_ = orbit.radius;
     a_over_r_ = Igrf<T, N>::reference_radius / orbit.radius;
     sin_i_ = std::sin(orbit.inclination);
