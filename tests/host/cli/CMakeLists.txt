@@ -176,3 +176,22 @@ attsim_cli_case(field_rejects_a_malformed_date ARGS field --lat 10 --lon 20 --al
   OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--date: .*day 30" -DONE_LINE_STDERR=ON)
 attsim_cli_case(field_rejects_a_latitude_beyond_the_pole ARGS field --lat 91 --lon 20 --alt 500e3 --date 2026-01-01
   OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=--lat" -DONE_LINE_STDERR=ON)
+
+# The IGRF field (docs/field.md): simulate writes contract 2's CSV with the energy column empty, the
+# printed scenario loads back and prints identically, compare runs it against the reference's own IGRF,
+# and equilibria refuses it in one line naming field.model.
+attsim_cli_case(simulate_igrf_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/igrf_short.toml
+  OPTIONS "-DSTDOUT_MATCH=^t,qw,qx,qy,qz,alpha_deg,beta_deg,gamma_deg,wx,wy,wz,energy\n0,[^\n]*,\n.*\n600,[^\n]*,\n$")
+attsim_cli_case(igrf_scenario_prints ARGS scenario --check ${CMAKE_CURRENT_SOURCE_DIR}/igrf_short.toml
+  OPTIONS -DSTDOUT_FILE=${work}/igrf.toml "-DSTDOUT_MATCH=model = \"igrf\"[^\n]*\n.*epoch = \"2026-03-20T12:00:00Z\"")
+attsim_cli_case(igrf_scenario_loads_back ARGS scenario --check ${work}/igrf.toml
+  OPTIONS -DSTDOUT_FILE=${work}/igrf_again.toml)
+set_tests_properties(host_cli_igrf_scenario_loads_back PROPERTIES DEPENDS host_cli_igrf_scenario_prints)
+add_test(NAME host_cli_igrf_scenario_identical
+         COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/igrf.toml ${work}/igrf_again.toml)
+set_tests_properties(host_cli_igrf_scenario_identical PROPERTIES DEPENDS host_cli_igrf_scenario_loads_back)
+attsim_cli_case(compare_igrf ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/igrf_short.toml --json --no-plot
+  --out-dir ${work}/compare_igrf
+  OPTIONS "-DSTDOUT_MATCH=\"pass\": true" -DCLEAN_DIR=${work}/compare_igrf)
+attsim_cli_case(equilibria_refuses_igrf ARGS equilibria ${CMAKE_CURRENT_SOURCE_DIR}/igrf_short.toml
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=^attsim equilibria: .*field\\.model = \"igrf\"" -DONE_LINE_STDERR=ON)

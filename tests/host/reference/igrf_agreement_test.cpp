@@ -4,11 +4,12 @@
 // does for the dipole.
 //
 // The field first: the two evaluations of B_O along random orbits agree to 1e-12 of |B| (double rounding
-// of the firmware's recursion), the rates to 1e-7 of ω0 |B| (the firmware's central difference, h = 1/64 s).
-// Then the runs (scenarios/igrf_*.toml, one orbit, dt = 0.1 s). The bound on the attitude error is the
+// of the firmware's recursion), the rates to 5e-10 of ω0 |B| (the firmware's central difference, h = 1/256 s).
+// Then the runs (scenarios/igrf_*.toml, one orbit and, with eddy currents, a quarter orbit; dt = 0.1 s). The bound on the attitude error is the
 // firmware integrator's own error, measured here: RK4's global error at dt is (16/15)·|x(dt) − x(dt/2)|
 // (Richardson, order 4), plus the double round-off floor eps · steps ≈ 1.3e-11 rad; the test allows
-// twice that sum, and checks that the field matters (IGRF against the dipole: > 0.1 rad apart) so that
+// twice that sum (with eddy currents plus the effect of the field rate's error, see agreement()), and
+// checks that the field matters (IGRF against the dipole: > 0.1 rad apart) so that
 // a wrong frame, sign or epoch in either implementation fails it.
 #include <cmath>
 #include <string>
@@ -44,12 +45,21 @@ double firmware_difference(const Scenario& a, const Scenario& b) {
   double worst = 0;
   std::size_t k = 0;
   attsim::cli::run_firmware<double>(b, [&](std::uint64_t, const auto& sim) {
-    const attsim::Vec4<double> q = sim.q_OB();
-    const double c = std::fabs(q.dot(qa[k++]));
-    worst = std::fmax(worst, 2.0 * std::acos(std::fmin(1.0, c)));
+    // The rotation angle between unit quaternions q and ±p is 4 asin(|q ∓ p| / 2) (no acos near 1).
+    const attsim::Vec4<double> q = sim.q_OB(), p = qa[k++];
+    const double d = std::fmin((q - p).norm(), (q + p).norm());
+    worst = std::fmax(worst, 4.0 * std::asin(std::fmin(1.0, d / 2.0)));
   });
   return worst;
 }
+
+/// Reports of a run, t = 0 included.
+std::size_t total_reports(const Scenario& s) {
+  return std::size_t(attsim::host::total_steps(s) / attsim::host::steps_per_output(s)) + 1;
+}
+
+/// The firmware's field rate against the reference's, relative to ω0 |B| (asserted in the field test).
+constexpr double kRateError = 5e-10;
 
 FirmwareErrors agreement(const std::string& name) {
   const Scenario s = load(name);
@@ -64,7 +74,21 @@ FirmwareErrors agreement(const std::string& name) {
   half.params.dt = s.params.dt / 2;
   const double rk4 = 16.0 / 15.0 * firmware_difference(s, half);
   const double floor = 2.2e-16 * double(attsim::host::total_steps(s));
-  const double bound = 2.0 * (rk4 + floor);
+  // With eddy currents the firmware's field rate (a central difference) enters the torque, which is linear
+  // in M dB_B/dt: a relative error ε of the rate acts at most like a relative change ε of the coefficient.
+  // The run's sensitivity to that change is measured (coefficient × (1 + 1e-6)) and scaled to kRateError.
+  double rate_term = 0.0;
+  if (s.passive.eddy.enabled) {
+    Scenario stronger = s;
+    stronger.passive.eddy.M *= 1.0 + 1e-6;
+    rate_term = firmware_difference(s, stronger) / 1e-6 * kRateError;
+    Scenario without = s;
+    without.passive.eddy.enabled = false;
+    const double eddy_effect = firmware_difference(s, without);
+    UT_PRINT(StringFromFormat("measured: eddy currents move the attitude by %.3e rad", eddy_effect).asCharString());
+    CHECK(eddy_effect > 1e4 * 2.0 * (rk4 + floor + rate_term));  // the rate-driven torque is tested
+  }
+  const double bound = 2.0 * (rk4 + floor + rate_term);
 
   attsim::cli::ReferenceCheck check;
   reference::ReferenceOptions o;
@@ -73,10 +97,11 @@ FirmwareErrors agreement(const std::string& name) {
   CHECK(check.self_check_angle_rad < 1e-12);
   const FirmwareErrors e = attsim::cli::firmware_errors<double>(s, ref);
   CHECK(e.status == attsim::Status::ok);
-  CHECK_EQUAL(143u, e.angle_error_rad.size());  // 5680 s / 40 s + 1
-  UT_PRINT(StringFromFormat("measured: %s: max angle error %.3e rad; bound %.3e rad (RK4 estimate %.3e, floor %.3e); "
-                            "reference self-check %.3e rad; IGRF vs dipole %.3e rad",
-                            name.c_str(), e.max_angle_error_rad, bound, rk4, floor, check.self_check_angle_rad, field_effect)
+  CHECK_EQUAL(total_reports(s), e.angle_error_rad.size());
+  UT_PRINT(StringFromFormat("measured: %s: max angle error %.3e rad; bound %.3e rad (RK4 estimate %.3e, floor %.3e, "
+                            "field rate %.3e); reference self-check %.3e rad; IGRF vs dipole %.3e rad",
+                            name.c_str(), e.max_angle_error_rad, bound, rk4, floor, rate_term, check.self_check_angle_rad,
+                            field_effect)
                .asCharString());
   CHECK(e.max_angle_error_rad <= bound);
   return e;
@@ -116,7 +141,7 @@ TEST(IgrfReferenceField, TheReferenceFieldAndItsRateAreTheFirmwares) {
   }
   UT_PRINT(StringFromFormat("measured: B_O %.3e of |B|, dB_O/dt %.3e of w0 |B|", worst_B, worst_rate).asCharString());
   CHECK(worst_B < 1e-12);
-  CHECK(worst_rate < 1e-7);
+  CHECK(worst_rate < kRateError);
 }
 
 TEST_GROUP(IgrfFirmwareAgreesWithReference){};
