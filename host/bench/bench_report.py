@@ -27,6 +27,7 @@ import time
 
 M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
 M4F_IGRF13_FIELD_GOAL = 3000  # issue 15: M4F float, one IGRF-14 evaluation at degree 13, instructions
+M4F_IGRF13_STEP_GOAL = 14000  # issue 15: M4F float, one RK4 step in IGRF-14 of degree 13 (all_inclined_igrf13)
 IGRF_DEGREES = (4, 8, 13)     # the field cases of the bench image (igrf<N>)
 FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
 
@@ -292,6 +293,9 @@ def main():
     m4f_igrf13 = field["cortex-m4f_float_igrf13"]
     result["goals"]["m4f_float_igrf13_field_instructions_le_3000"] = {
         "value": m4f_igrf13, "met": m4f_igrf13 <= M4F_IGRF13_FIELD_GOAL}
+    m4f_igrf13_step = insns["cortex-m4f_float_all_inclined_igrf13"]
+    result["goals"]["m4f_float_igrf13_step_instructions_le_14000"] = {
+        "value": m4f_igrf13_step, "met": m4f_igrf13_step <= M4F_IGRF13_STEP_GOAL}
 
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
@@ -319,7 +323,7 @@ def main():
           [[f"double {m}", f"{flops[m]['step']['flops']:.0f}", f"{floor['double_' + m]['floor_ns']:.1f}",
             f"{floor['double_' + m]['measured_ns']:.1f}", f"{floor['double_' + m]['measured_over_floor']:.2f}"]
            for m in ("gg", "all", "all_inclined")])
-    cases = ["none", "gg", "magnet", "shell", "aero", "all", "all_inclined"]
+    cases = ["none", "gg", "magnet", "shell", "aero", "all", "all_inclined", "all_inclined_igrf13"]
     table("targets: instructions per RK4 step (per right-hand side), qemu TCG plugin",
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]

@@ -9,11 +9,12 @@
 //   "interval <first mark index> <kind> <case> <repetitions>"
 // with kind "step" (instructions / repetitions = per RK4 step, renormalisation and checks included),
 // "rhs" (per evaluation of sys(x, dxdt, t)), "field" (per IGRF-14 evaluation B_E(r_E), case igrf<N> for
-// the degrees N of field_degrees) or "empty" (two marks back to back: the marks' own cost, subtracted by
+// the degrees N of field_degrees; the step and rhs of case all_inclined_igrf13 run in that field) or "empty" (two marks back to back: the marks' own cost, subtracted by
 // bench_report.py). Exit status 0 when every simulator step succeeded.
 #include <cstdint>
 
 #include "attsim/field/igrf.hpp"
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "attsim_baremetal/semihosting.h"
 #include "bench_cases.hpp"
@@ -71,6 +72,8 @@ void report(unsigned first, const char* kind, const char* name, std::uint32_t re
 
 attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
 attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar>> passive;  //!< the same for the passive cases
+/// The standard set in the IGRF-14 field of degree 13 (field/igrf_field.hpp), for the case all_inclined_igrf13.
+attsim::Simulator<Scalar, attsim::StandardModels<Scalar>, attsim::IgrfField<Scalar, 13>> igrf_sim;
 
 /// Counts the step and the right-hand side of simulator s (initialised) as case `name`; false when a
 /// step failed.
@@ -108,6 +111,18 @@ bool run_passive_case(PassiveMix mix) {
   if (passive.init(passive_params<Scalar>(mix), bench_rods<Scalar>(), bench_eddy<Scalar>(mix)) != attsim::Status::ok)
     return false;
   return count_case(passive, passive_mix_name(mix));
+}
+
+/// The all_inclined satellite in IGRF-14 to degree 13 (2026.0, Ω = 1 rad, θ0 = 0.5 rad): the field
+/// evaluated at every RK stage.
+bool run_igrf_case() {
+  attsim::IgrfFieldParams<Scalar> f;
+  f.epoch = Scalar(2026.0);
+  f.raan = Scalar(1.0);
+  f.era_at_epoch = Scalar(0.5);
+  if (igrf_sim.init(attsim::host::bench::bench_params<Scalar>(TorqueMix::all_inclined), f) != attsim::Status::ok)
+    return false;
+  return count_case(igrf_sim, "all_inclined_igrf13");
 }
 
 /// Earth-fixed points [m] the field is evaluated at in turn: 500 km up, spread over latitude and longitude.
@@ -148,6 +163,7 @@ int main() {
   ok = run_field_case<4>("igrf4") && ok;
   ok = run_field_case<8>("igrf8") && ok;
   ok = run_field_case<13>("igrf13") && ok;
+  ok = run_igrf_case() && ok;
   for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined}) {
     ok = run_passive_case(mix) && ok;
   }
