@@ -293,9 +293,10 @@ def main():
     m4f_igrf13 = field["cortex-m4f_float_igrf13"]
     result["goals"]["m4f_float_igrf13_field_instructions_le_3000"] = {
         "value": m4f_igrf13, "met": m4f_igrf13 <= M4F_IGRF13_FIELD_GOAL}
-    m4f_igrf13_step = insns["cortex-m4f_float_all_inclined_igrf13"]
-    result["goals"]["m4f_float_igrf13_step_instructions_le_14000"] = {
-        "value": m4f_igrf13_step, "met": m4f_igrf13_step <= M4F_IGRF13_STEP_GOAL}
+    m4f_igrf13_step = insns.get("cortex-m4f_float_all_inclined_igrf13")  # only an ATTSIM_BENCH_IGRF_STEP image
+    if m4f_igrf13_step is not None:
+        result["goals"]["m4f_float_igrf13_step_instructions_le_14000"] = {
+            "value": m4f_igrf13_step, "met": m4f_igrf13_step <= M4F_IGRF13_STEP_GOAL}
 
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
@@ -323,7 +324,7 @@ def main():
           [[f"double {m}", f"{flops[m]['step']['flops']:.0f}", f"{floor['double_' + m]['floor_ns']:.1f}",
             f"{floor['double_' + m]['measured_ns']:.1f}", f"{floor['double_' + m]['measured_over_floor']:.2f}"]
            for m in ("gg", "all", "all_inclined")])
-    cases = ["none", "gg", "magnet", "shell", "aero", "all", "all_inclined", "all_inclined_igrf13"]
+    cases = ["none", "gg", "magnet", "shell", "aero", "all", "all_inclined"]
     table("targets: instructions per RK4 step (per right-hand side), qemu TCG plugin",
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]

@@ -7,6 +7,7 @@
 
 #include "attsim/attsim.hpp"
 #include "attsim/dynamics/jacobi_integral.hpp"
+#include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator.hpp"
 
 namespace attsim {
@@ -24,6 +25,11 @@ namespace attsim {
   template void sin_cos_quarter_wave<T>(T, T&, T&) noexcept;                                              \
   template class Rk4<StateVector<T>>;                                                                     \
   template class DipoleField<T>;                                                                          \
+  template class IgrfField<T, 13>;                                                                        \
+  template struct IgrfFieldParams<T>;                                                                     \
+  template struct AttitudeDynamics<T, StandardModels<T>, IgrfField<T, 13>>;                               \
+  template struct AttitudeDynamics<T, PassiveMagneticModels<T>, IgrfField<T, 13>>;                        \
+  template T earth_rotation_angle<T>(long, T) noexcept;                                                   \
   template struct CircularOrbit<T>;                                                                       \
   template struct DipoleFieldParams<T>;                                                                   \
   template struct GravityGradient<T>;                                                                     \

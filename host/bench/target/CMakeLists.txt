@@ -35,4 +35,10 @@ target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_SCALAR=${ATTS
 target_compile_options(attsim_bench_image PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}
                        -fno-threadsafe-statics -ffunction-sections -fdata-sections)
 target_link_libraries(attsim_bench_image PRIVATE attsim::firmware attsim::baremetal)
+# The IGRF step case (all_inclined_igrf13) in an image of its own (see bench_image.cpp), e.g.
+#   cmake -S host/bench/target -B build/bench-m4f-igrf --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_IGRF_STEP=ON
+option(ATTSIM_BENCH_IGRF_STEP "Count an RK4 step in IGRF-14 of degree 13 (only that case's figures are meant)" OFF)
+if(ATTSIM_BENCH_IGRF_STEP)
+  target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_IGRF_STEP)
+endif()
 target_link_options(attsim_bench_image PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:attsim_bench_image>.map)

@@ -9,7 +9,8 @@
 //   "interval <first mark index> <kind> <case> <repetitions>"
 // with kind "step" (instructions / repetitions = per RK4 step, renormalisation and checks included),
 // "rhs" (per evaluation of sys(x, dxdt, t)), "field" (per IGRF-14 evaluation B_E(r_E), case igrf<N> for
-// the degrees N of field_degrees; the step and rhs of case all_inclined_igrf13 run in that field) or "empty" (two marks back to back: the marks' own cost, subtracted by
+// the degrees N of field_degrees) or "empty"; built with ATTSIM_BENCH_IGRF_STEP, the step and rhs of case
+// all_inclined_igrf13 (the all_inclined satellite in IGRF-14 of degree 13) (two marks back to back: the marks' own cost, subtracted by
 // bench_report.py). Exit status 0 when every simulator step succeeded.
 #include <cstdint>
 
@@ -72,8 +73,13 @@ void report(unsigned first, const char* kind, const char* name, std::uint32_t re
 
 attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
 attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar>> passive;  //!< the same for the passive cases
+#ifdef ATTSIM_BENCH_IGRF_STEP
 /// The standard set in the IGRF-14 field of degree 13 (field/igrf_field.hpp), for the case all_inclined_igrf13.
+/// In an image of its own (ATTSIM_BENCH_IGRF_STEP): beside the other simulators its code takes GCC's
+/// inlining budget of the unit, and the standard cases' right-hand side is then called, not inlined, from
+/// the RK4 step (57 more instructions per step), which is not what the standard programs run.
 attsim::Simulator<Scalar, attsim::StandardModels<Scalar>, attsim::IgrfField<Scalar, 13>> igrf_sim;
+#endif
 
 /// Counts the step and the right-hand side of simulator s (initialised) as case `name`; false when a
 /// step failed.
@@ -115,6 +121,7 @@ bool run_passive_case(PassiveMix mix) {
 
 /// The all_inclined satellite in IGRF-14 to degree 13 (2026.0, Ω = 1 rad, θ0 = 0.5 rad): the field
 /// evaluated at every RK stage.
+#ifdef ATTSIM_BENCH_IGRF_STEP
 bool run_igrf_case() {
   attsim::IgrfFieldParams<Scalar> f;
   f.epoch = Scalar(2026.0);
@@ -124,6 +131,7 @@ bool run_igrf_case() {
     return false;
   return count_case(igrf_sim, "all_inclined_igrf13");
 }
+#endif
 
 /// Earth-fixed points [m] the field is evaluated at in turn: 500 km up, spread over latitude and longitude.
 const attsim::Vec3<Scalar> field_points[8] = {
@@ -163,7 +171,9 @@ int main() {
   ok = run_field_case<4>("igrf4") && ok;
   ok = run_field_case<8>("igrf8") && ok;
   ok = run_field_case<13>("igrf13") && ok;
+#ifdef ATTSIM_BENCH_IGRF_STEP
   ok = run_igrf_case() && ok;
+#endif
   for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined}) {
     ok = run_passive_case(mix) && ok;
   }
