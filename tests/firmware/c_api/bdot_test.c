@@ -27,7 +27,8 @@ static double kinetic_energy(const double J[3], const double w[3]) {
   return 0.5 * (J[0] * w[0] * w[0] + J[1] * w[1] * w[1] + J[2] * w[2] * w[2]);
 }
 
-static void plant(double dt) {
+/* Initialises `into` as the plant with step dt. */
+static void plant_in(attsim_sim_d* into, double dt) {
   attsim_params_d p;
   CHECK_EQUAL_C_INT(ATTSIM_OK, attsim_params_default_d(&p));
   p.gravity_gradient_enabled = 0;
@@ -36,8 +37,10 @@ static void plant(double dt) {
   p.omega_BN_B[1] = 5.0 * kDeg;
   p.omega_BN_B[2] = 5.0 * kDeg;
   p.dt = dt;
-  CHECK_EQUAL_C_INT(ATTSIM_OK, attsim_init_d(&sim, &p));
+  CHECK_EQUAL_C_INT(ATTSIM_OK, attsim_init_d(into, &p));
 }
+
+static void plant(double dt) { plant_in(&sim, dt); }
 
 /* Runs the loop for `periods` control periods of dt-steps; returns the first time [s] the rate is
  * below `threshold` [rad/s] (−1 if never) and the final rate in w_end. */
@@ -105,10 +108,10 @@ TEST_C(BdotDetumbling, WithZeroGainTheKineticEnergyIsKeptToTheIntegratorsAccurac
 TEST_C(BdotDetumbling, TheCommandInputsRefuseNonFiniteAndNullArguments) {
   double bad[3] = {0.0, 0.0, 0.0};
   double q0[4], q1[4];
-  attsim_sim_d twin;
+  static attsim_sim_d twin; /* initialised in place: a byte copy of sim would be not_initialised */
   int i;
   plant(0.1);
-  twin = sim;
+  plant_in(&twin, 0.1);
   bad[1] = strtod("nan", NULL);
   CHECK_EQUAL_C_INT(ATTSIM_NON_FINITE_PARAMETER, attsim_set_command_dipole_d(&sim, bad));
   bad[1] = HUGE_VAL;
