@@ -47,7 +47,8 @@ template <int N> Vec3<double> field_at(double year, const Vec3<double>& r_E) {
 template <int... N>
 Vec3<double> field_of_degree(int degree, double year, const Vec3<double>& r_E, std::integer_sequence<int, N...>) {
   Vec3<double> b = Vec3<double>::Zero();
-  ((degree == N + 1 ? (b = field_at<N + 1>(year, r_E), true) : false) || ...);
+  const bool found = ((degree == N + 1 ? (b = field_at<N + 1>(year, r_E), true) : false) || ...);
+  static_cast<void>(found);  // the caller has checked the degree
   return b;
 }
 

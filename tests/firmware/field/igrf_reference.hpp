@@ -113,11 +113,12 @@ inline long double schmidt_legendre(int n, int m, long double x, long double sin
 /// The IGRF of one epoch, truncated at a degree, evaluated by the definition.
 class IgrfReference {
  public:
-  IgrfReference(const IgrfFile& file, int degree, long double year) : degree_(degree) {
+  /// The model of `year` [decimal year] to `degree`.
+  IgrfReference(const IgrfFile& file, int degree, double year) : degree_(degree) {
     for (int n = 1; n <= degree; ++n) {
       for (int m = 0; m <= n; ++m) {
-        g_[n][m] = file.coefficient('g', n, m, year);
-        h_[n][m] = m == 0 ? 0.0L : file.coefficient('h', n, m, year);
+        g_[n][m] = file.coefficient('g', n, m, static_cast<long double>(year));
+        h_[n][m] = m == 0 ? 0.0L : file.coefficient('h', n, m, static_cast<long double>(year));
       }
     }
   }

@@ -38,7 +38,7 @@ Vec3<double> random_point(attsim::test::Random& rng) {
 }
 
 Vec3<double> reference_field_nT(const IgrfReference& ref, const Vec3<double>& p) {
-  const long double q[3] = {p(0), p(1), p(2)};
+  const long double q[3] = {static_cast<long double>(p(0)), static_cast<long double>(p(1)), static_cast<long double>(p(2))};
   long double b[3];
   ref.field(q, b);
   return Vec3<double>(double(b[0]), double(b[1]), double(b[2]));

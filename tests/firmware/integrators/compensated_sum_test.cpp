@@ -64,7 +64,7 @@ TEST(CompensatedSum, IncrementsBelowHalfAnUlpAddUpToTheirSum) {
   // x + e carries the sum to the rounding of the increments' sum itself; x alone to half an ulp.
   DOUBLES_EQUAL(static_cast<double>(exact), static_cast<double>(x(0)), 6e-8 * 1.0015);
   DOUBLES_EQUAL(static_cast<double>(-exact), static_cast<double>(x(1)), 6e-8 * 1.0015);
-  DOUBLES_EQUAL(0.0, static_cast<double>(static_cast<long double>(x(0)) + e(0) - exact), 1e-12);
+  DOUBLES_EQUAL(0.0, static_cast<double>(static_cast<long double>(x(0)) + static_cast<long double>(e(0)) - exact), 1e-12);
 }
 
 TEST(CompensatedSum, AFloatSimulatorKeepsARotationThatPlainSummationLosesEntirely) {

@@ -2,6 +2,7 @@
 // body torque (no state) and a first-order lag (one state variable), checked against their closed forms.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "attsim/sim/simulator.hpp"
 
@@ -86,7 +87,7 @@ TEST(OpenModel, ADisabledUserModelLeavesTheStandardMotionAndTheEnergyDefined) {
 TEST(OpenModel, AnInvalidUserModelIsRejectedByInitWithItsOwnStatus) {
   attsim::Simulator<double, WithConstant> sim;
   ConstantBodyTorque m;
-  m.torque_B(0) = NAN;
+  m.torque_B(0) = std::numeric_limits<double>::quiet_NaN();
   CHECK(sim.init(free_body(), m) == Status::non_finite_parameter);
   CHECK_FALSE(sim.initialised());
 }

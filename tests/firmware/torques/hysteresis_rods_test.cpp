@@ -1,6 +1,7 @@
 // hysteresis_rods_test.cpp — the rod model against its limbs' closed forms and the published loop areas
 // (Gerhardt & Palo, Acta Astronautica 127 (2016), Table 2), and its parameter checks.
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "attsim/torques/hysteresis_rods.hpp"
@@ -121,7 +122,7 @@ TEST(HysteresisRodValidation, EachInvalidParameterHasItsOwnStatus) {
   r.initial_flux_density = 0.72;
   CHECK(r.validate() == Status::ok);
   r = good;
-  r.remanence = NAN;
+  r.remanence = std::numeric_limits<double>::quiet_NaN();
   CHECK(r.validate() == Status::non_finite_parameter);
 }
 
