@@ -6,6 +6,7 @@
 //   the ERA's closed form at J2000 and one day later;
 //   the simulator: the epoch refused outside 1900–2030, the field read out in body axes, energy undefined.
 #include <cmath>
+#include <limits>
 
 #include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/simulator.hpp"
@@ -155,7 +156,7 @@ TEST(IgrfSimulator, RefusesAnEpochOutsideTheModelAndChangesNothing) {
   f.epoch = 1899.9;
   CHECK(sim.init(inclined(), f) == Status::epoch_out_of_range);
   f.epoch = 2026.0;
-  f.raan = NAN;
+  f.raan = std::numeric_limits<double>::quiet_NaN();
   CHECK(sim.init(inclined(), f) == Status::non_finite_parameter);
   CHECK(!sim.initialised());
 }
