@@ -3,7 +3,8 @@
 // Columns: t, qw, qx, qy, qz, alpha_deg, beta_deg, gamma_deg, wx, wy, wz, energy, with q = q_OB,
 // w = omega_BN_B [rad/s], energy = the Jacobi integral E [J] when defined (else empty). With hysteresis
 // rods or eddy currents E is not an integral and `energy` holds the conservative models' part of it; with
-// rods, rod1_B … rodN_B [T] (each rod's flux density) follow `energy`. Numbers carry the run scalar's
+// rods, rod1_B … rodN_B [T] (each rod's flux density) follow `energy`. In the IGRF field (any field policy
+// but the dipole) `energy` is always empty. Numbers carry the run scalar's
 // round-trip precision (9 digits for float, 17 for double).
 #pragma once
 
