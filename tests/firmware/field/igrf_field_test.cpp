@@ -220,3 +220,40 @@ TEST(IgrfField, MaxDegreeTruncatesToTheLowerDegreeModel) {
     CHECK((a - b).norm() <= 1e-15 * a.norm());
   }
 }
+
+TEST(IgrfField, FloatFollowsDoubleToItsPrecision) {
+  attsim::test::Random rng(19);
+  double worst_B = 0.0, worst_rate = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
+    IgrfFieldParams<double> p;
+    p.raan = rng.uniform(0.0, 6.0);
+    p.epoch = rng.uniform(1990.0, 2030.0);
+    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    attsim::CircularOrbit<float> orbit_f;
+    orbit_f.radius = float(orbit.radius);
+    orbit_f.inclination = float(orbit.inclination);
+    IgrfFieldParams<float> pf;
+    pf.raan = float(p.raan), pf.epoch = float(p.epoch), pf.era_at_epoch = float(p.era_at_epoch);
+    IgrfField<float, 13> f;
+    f.set(pf, orbit_f);
+    // The same inputs as float sees them (rounded once), t up to a day.
+    const double w0 = double(orbit_f.rate()), u = double(float(rng.uniform(-3.0, 3.0)));
+    const double t = double(float(rng.uniform(0.0, 86400.0)));
+    Vec3<double> B, dB;
+    attsim::Vec3<float> Bf, dBf;
+    IgrfFieldParams<double> pd;
+    pd.raan = double(pf.raan), pd.epoch = double(pf.epoch), pd.era_at_epoch = double(pf.era_at_epoch);
+    IgrfField<double, 13> d;
+    d.set(pd, orbit_of(double(orbit_f.radius), double(orbit_f.inclination)));
+    d.orbital_and_rate(u, t, w0, B, dB);
+    f.orbital_and_rate(float(u), float(t), float(w0), Bf, dBf);
+    worst_B = std::fmax(worst_B, (Bf.cast<double>() - B).norm());
+    worst_rate = std::fmax(worst_rate, (dBf.cast<double>() - dB).norm() / (w0 * B.norm()));
+  }
+  UT_PRINT(StringFromFormat("measured: float B_O within %.3g nT, dB_O/dt within %.3g of w0 |B|", worst_B * 1e9, worst_rate)
+               .asCharString());
+  // float: ~1e-6 of |B| from the angles' rounding (t up to 86400 s: θ to 4e-7 rad) and the recursion.
+  CHECK(worst_B < 0.5e-9);  // 0.5 nT, as the issue asks of the float model
+  CHECK(worst_rate < 1e-2);
+}
