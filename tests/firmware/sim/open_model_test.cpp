@@ -110,4 +110,7 @@ TEST(OpenModel, AUserModelWithItsOwnStateIsIntegratedWithTheAttitude) {
   DOUBLES_EQUAL(0.2 * (1.0 + a) * std::exp(-a), sim.omega_BN_B()(2), 1e-10);
   // s = C ω̇ with ω̇ = −ω0 a e^(−a) / (2τ).
   DOUBLES_EQUAL(0.006 * (-0.2 * a * std::exp(-a) / (2.0 * d.lag)), sim.state_of<LaggedDamper>()[0], 1e-12);
+  // The damper says it is not conservative, so the set has no Jacobi integral while it is enabled.
+  double e = 0.0;
+  CHECK(sim.energy(e) == Status::energy_undefined);
 }

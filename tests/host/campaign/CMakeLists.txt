@@ -19,13 +19,16 @@ if(TARGET attsim)
     add_test(NAME host_campaign_cli_rejects_${stem} COMMAND /usr/bin/python3 ${driver} bad_file ${common} --file ${f})
   endforeach()
   # MPI ranks (when attsim is built with MPI): Open MPI refuses root unless told, and -np 3 on two cores
-  # needs --oversubscribe; the driver passes both.
+  # needs --oversubscribe; the driver passes both. Under ASan these runs have no leak check: Open MPI's
+  # allocations outlive MPI_Finalize, in plugins whose frames LeakSanitizer cannot name (so no suppression
+  # can single them out); the same campaign code runs with the leak check in the threads cases.
   get_property(mpiexec GLOBAL PROPERTY ATTSIM_CAMPAIGN_MPIEXEC)
   if(mpiexec)
     foreach(np 1 2 3)
       add_test(NAME host_campaign_cli_mpi_np${np} COMMAND /usr/bin/python3 ${driver} mpi ${common} --mpiexec ${mpiexec} --np ${np})
       set_tests_properties(host_campaign_cli_mpi_np${np} PROPERTIES
-        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" PROCESSORS 2)
+        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;ASAN_OPTIONS=halt_on_error=1:detect_leaks=0:detect_stack_use_after_return=1"
+        PROCESSORS 2)
     endforeach()
   endif()
 endif()
