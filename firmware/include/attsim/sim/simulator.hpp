@@ -212,15 +212,15 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   /// torque m_B × B_B is evaluated at every RK stage with the stage's field); zero turns it off, which
   /// leaves exactly the steps of the plant without it. non_finite_parameter (nothing changed) when m_B
   /// is not finite, not_initialised before init (init clears every command). Needs a set with
-  /// CommandedDipole<T> (ClosedLoopModels).
-  Status set_command_dipole(const Vec3<T>& m_B) noexcept {
-    return command<CommandedDipole<T>>(m_B);
+  /// CommandedDipole<T> (ClosedLoopModels); a member template, so only a call with another set fails.
+  template <typename Input = CommandedDipole<T>> Status set_command_dipole(const Vec3<T>& m_B) noexcept {
+    return command<Input>(m_B);
   }
 
   /// Holds the commanded external torque tau_B [N m], body axes, from the next step on until changed;
   /// zero turns it off (as set_command_dipole). Needs a set with CommandedTorque<T> (ClosedLoopModels).
-  Status set_command_torque(const Vec3<T>& tau_B) noexcept {
-    return command<CommandedTorque<T>>(tau_B);
+  template <typename Input = CommandedTorque<T>> Status set_command_torque(const Vec3<T>& tau_B) noexcept {
+    return command<Input>(tau_B);
   }
 
   /// Jacobi integral E [J] into `out`; energy_undefined (out untouched) when it is not an integral (a
