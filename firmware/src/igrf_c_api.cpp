@@ -27,6 +27,7 @@ template <typename T, typename Storage> attsim_status init(Storage* storage, T y
   using Model = attsim::Igrf<T, 13>;
   // The one refusal of Igrf::init, checked before the storage is touched (no model copy on the stack).
   if (!(year >= Model::first_epoch && year <= Model::last_epoch)) return ATTSIM_EPOCH_OUT_OF_RANGE;
+  // cppcheck-suppress legacyUninitvar ; `out` is the placement new's result, initialised by it
   IgrfSlot<T>* out = new (&storage->opaque) IgrfSlot<T>{};
   out->magic = kMagic;
   return static_cast<attsim_status>(out->model.init(year));

@@ -14,6 +14,7 @@ namespace attsim {
 enum class Status : int { ATTSIM_STATUS_LIST(ATTSIM_STATUS_ENUMERATOR_) };
 #undef ATTSIM_STATUS_ENUMERATOR_
 
+// NOLINTNEXTLINE(bugprone-macro-parentheses): a term of the sum 0 +1 +1 …, not an expression of its own
 #define ATTSIM_STATUS_COUNT_(CNAME, name, message) +1
 /// Number of distinct Status values (for tables and tests).
 inline constexpr int status_count = 0 ATTSIM_STATUS_LIST(ATTSIM_STATUS_COUNT_);
@@ -24,6 +25,7 @@ inline constexpr int status_count = 0 ATTSIM_STATUS_LIST(ATTSIM_STATUS_COUNT_);
 const char* status_name(Status s) noexcept;
 
 namespace detail {
+// NOLINTNEXTLINE(bugprone-macro-parentheses): a term of the sum 0 +1 +1 …, as above
 #define ATTSIM_STATUS_COUNT_(CNAME, name, message) +1
 /// The first of the passive-magnetic models' statuses (their names are in status_passive.cpp).
 inline constexpr int first_passive_status = 0 ATTSIM_STATUS_LIST_CORE(ATTSIM_STATUS_COUNT_);

@@ -236,7 +236,7 @@ template <typename T, int N> class Igrf {
     // Interpolation weight per 0.01 nT of the difference to the next model (or of the yearly rate).
     const T per_centi = (k == last ? years : years / T(igrf14::model_step_years)) / T(100);
     auto coefficient = [&](int row) {
-      const std::int32_t* v = rows + row * stride;
+      const std::int32_t* v = rows + static_cast<std::ptrdiff_t>(row) * stride;
       const std::int32_t step = k == last ? v[last + 1] : v[k + 1] - v[k];  // exact in 32 bits
       return T(v[k]) / T(100) + T(step) * per_centi;
     };
