@@ -57,7 +57,10 @@ EngineResult run_campaign_runs(const CampaignWork& w, const std::vector<std::uin
       }
       if (!shard.write(row)) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty()) error = dir + "/shards/" + stem + "-" + std::to_string(id) + ".csv: cannot write a row";
+        if (error.empty()) {
+          error = dir;
+          error.append("/shards/").append(stem).append("-").append(std::to_string(id)).append(".csv: cannot write a row");
+        }
         broken = true;
         return;
       }

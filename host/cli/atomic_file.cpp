@@ -57,7 +57,8 @@ bool AtomicFile::open(const std::string& path) {
   // the file ends with the permissions an ordinary create would give it, set on the file itself.
   int fd = -1;
   for (int attempt = 0; attempt < kNameAttempts && fd < 0; ++attempt) {
-    tmp_ = dir + "." + base + ".partial-" + unique_suffix();
+    tmp_ = dir;
+    tmp_.append(".").append(base).append(".partial-").append(unique_suffix());
     fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
   }

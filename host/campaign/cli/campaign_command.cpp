@@ -5,7 +5,9 @@
 // binary built with MPI: rank r of P takes every P-th run still to do (static, no master rank; each
 // rank's threads share its runs dynamically), rank 0 decides what is to do and merges at the end. Every
 // worker appends to its own shard; summary.csv and manifest.json are written by rank 0 from the shards.
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -62,10 +64,17 @@ bool read_bytes(const std::string& path, std::string& out) {
 std::pair<std::uint64_t, std::uint64_t> parse_range(const std::string& s, std::uint64_t runs) {
   if (s.empty()) return {0, runs};
   const std::size_t colon = s.find(':');
+  // Each side all decimal digits (no sign, no space), converted by strtoull with its range check.
+  const auto number = [](const std::string& t, unsigned long long& v) {
+    if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos) return false;
+    errno = 0;
+    char* end = nullptr;
+    v = std::strtoull(t.c_str(), &end, 10);
+    return errno == 0 && end == t.c_str() + t.size();
+  };
   unsigned long long a = 0, b = 0;
-  char tail = 0;
-  if (colon == std::string::npos || std::sscanf(s.c_str(), "%llu:%llu%c", &a, &b, &tail) != 2 || s[0] == '-' ||
-      s[colon + 1] == '-' || !(a < b) || b > runs) {
+  if (colon == std::string::npos || !number(s.substr(0, colon), a) || !number(s.substr(colon + 1), b) || !(a < b) ||
+      b > runs) {
     fail(kVerb, "--runs " + s + ": expected A:B with 0 <= A < B <= " + std::to_string(runs) + " (the runs of the campaign)");
   }
   return {a, b};
