@@ -1,4 +1,5 @@
 # flight_app_test.cmake — builds tests/install/flight_app against attsim the way a user would, and runs it.
+# Only the flight app and what it links are built (the closed-loop library is not among them).
 #   cmake -DMODE=installed|subdirectory -DSOURCE_DIR=<attsim> -DBUILD_DIR=<attsim build> -DWORK_DIR=<scratch> -P flight_app_test.cmake
 file(REMOVE_RECURSE ${WORK_DIR})
 if(MODE STREQUAL "installed")
@@ -13,7 +14,7 @@ else()
 endif()
 foreach(step
     "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/install/flight_app;-B;${WORK_DIR}/build;${configure_args}"
-    "${CMAKE_COMMAND};--build;${WORK_DIR}/build"
+    "${CMAKE_COMMAND};--build;${WORK_DIR}/build;--target;flight_app"
     "${WORK_DIR}/build/flight_app")
   execute_process(COMMAND ${step} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(rc)
