@@ -5,11 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <sstream>
 
 #include <toml++/toml.h>
+
+#include "scenario/text_file.hpp"
 
 namespace attsim::campaign {
 namespace {
@@ -310,17 +311,9 @@ CampaignLoad parse_campaign(std::string_view text, const std::string& source) no
 }
 
 CampaignLoad load_campaign_file(const std::string& path) noexcept {
-  try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return failure(path + ": is a directory, not a campaign file", "");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return failure(path + ": cannot open the campaign file", "");
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    return parse_campaign(buf.str(), path);
-  } catch (...) {
-    return failure(path + ": cannot read the campaign file", "");
-  }
+  const host::TextFile f = host::read_text_file(path, "campaign");
+  if (!f.ok) return failure(f.error, "");
+  return parse_campaign(f.text, path);
 }
 
 }  // namespace attsim::campaign

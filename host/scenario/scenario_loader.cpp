@@ -8,8 +8,6 @@
 #include "scenario/scenario_loader.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <map>
 #include <new>
@@ -29,6 +27,7 @@
 #include "scenario/params_cast.hpp"
 #include "scenario/run_limits.hpp"
 #include "scenario/scenario_table.hpp"
+#include "scenario/text_file.hpp"
 #include "status_message.hpp"
 #include "utc_epoch.hpp"
 
@@ -780,18 +779,9 @@ LoadResult load_scenario_table(const toml::table& root, std::string_view source_
 }
 
 LoadResult load_scenario_file(const std::string& path) noexcept {
-  try {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return failure(path + ": is a directory, not a scenario file", "");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return failure(path + ": cannot open the scenario file", "");
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    if (in.bad()) return failure(path + ": cannot read the scenario file", "");
-    return parse_scenario(buf.str(), path);
-  } catch (...) {
-    return failure(path + ": cannot read the scenario file", "");
-  }
+  const TextFile f = read_text_file(path, "scenario");
+  if (!f.ok) return failure(f.error, "");
+  return parse_scenario(f.text, path);
 }
 
 }  // namespace attsim::host
