@@ -170,11 +170,11 @@ def campaign_bench(host_build, bench_dir, runs):
         env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
         # Whole processes, the launcher's start-up included: enough runs (all of the example, full length
         # with --threads 1 per rank) that the start-up is small against them.
-        walls, mpi_runs = {}, 200
-        for np_ in (1, 2):
-            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", name, "--runs", f"0:{mpi_runs}",
-                   "--threads", "1", "-q", "--no-plot", "-o", "OUT"]
-            c["commands"][f"mpi_np{np_}"] = " ".join(cmd)
+        # The launcher's own cost is measured too, as the same command over one run per rank, so the
+        # speed-up is also given net of it (what a campaign long enough to hide the start-up would see).
+        walls, startup, mpi_runs = {}, {}, 200
+
+        def median_wall(cmd):
             best = []
             for _ in range(3):
                 with tempfile.TemporaryDirectory() as d:
@@ -182,16 +182,27 @@ def campaign_bench(host_build, bench_dir, runs):
                     t0 = time.monotonic()
                     run(cmd, env=env)
                     best.append(time.monotonic() - t0)
-            walls[np_] = sorted(best)[1]
+            return sorted(best)[1]
+
+        for np_ in (1, 2):
+            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", name, "--runs", f"0:{mpi_runs}",
+                   "--threads", "1", "-q", "--no-plot", "-o", "OUT"]
+            c["commands"][f"mpi_np{np_}"] = " ".join(cmd)
+            walls[np_] = median_wall(cmd)
+            startup[np_] = median_wall(cmd[:8] + [f"0:{np_}"] + cmd[9:])
         c["mpi_runs"] = mpi_runs
         for np_ in (1, 2):  # steps are not counted across processes: runs/s only
             c[f"mpi_np{np_}"] = {"wall_s": round(walls[np_], 4), "runs_per_s": mpi_runs / walls[np_],
-                                 "runs_per_s_per_core": mpi_runs / walls[np_] / np_, "speedup": walls[1] / walls[np_]}
+                                 "runs_per_s_per_core": mpi_runs / walls[np_] / np_, "speedup": walls[1] / walls[np_],
+                                 "startup_s": round(startup[np_], 4),
+                                 "speedup_net_of_startup": (walls[1] - startup[1]) / (walls[np_] - startup[np_])}
     c["goals"] = {"two_threads_ge_1.8x_one": {"value": round(c["threads2"]["speedup"], 2), "met": c["threads2"]["speedup"] >= 1.8},
                   "per_run_overhead_le_2pct": {"value": round(100 * c["overhead_fraction"], 3),
                                                "met": c["overhead_fraction"] <= 0.02}}
     if "mpi_np2" in c:
         c["goals"]["mpirun_np2_ge_1.8x_np1"] = {"value": round(c["mpi_np2"]["speedup"], 2), "met": c["mpi_np2"]["speedup"] >= 1.8}
+        net = c["mpi_np2"]["speedup_net_of_startup"]
+        c["goals"]["mpirun_np2_ge_1.8x_np1_net_of_startup"] = {"value": round(net, 2), "met": net >= 1.8}
     return c
 
 
@@ -346,9 +357,10 @@ def main():
           ["workers", "runs/s", "steps/s per core", "speedup"], rows)
     if "mpi_np1" in c:
         table(f"campaign: mpirun, {c['mpi_runs']} runs, one thread per rank, whole processes (start-up included)",
-              ["ranks", "runs/s", "runs/s per core", "speedup"],
+              ["ranks", "runs/s", "runs/s per core", "speedup", "start-up [s]", "speedup net of start-up"],
               [[str(n), f"{c[f'mpi_np{n}']['runs_per_s']:.1f}", f"{c[f'mpi_np{n}']['runs_per_s_per_core']:.1f}",
-                f"{c[f'mpi_np{n}']['speedup']:.2f}"] for n in (1, 2)])
+                f"{c[f'mpi_np{n}']['speedup']:.2f}", f"{c[f'mpi_np{n}']['startup_s']:.2f}",
+                f"{c[f'mpi_np{n}']['speedup_net_of_startup']:.2f}"] for n in (1, 2)])
     table("campaign: static against dynamic distribution on 2 threads (wall s)",
           ["runs", "static", "dynamic"],
           [["full length", f"{c['schedule']['full_static_s']:.3f}", f"{c['schedule']['full_dynamic_s']:.3f}"],
