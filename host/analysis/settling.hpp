@@ -83,25 +83,6 @@ std::array<double, 3> settle_target_B(const SettleCriterion& c, const std::array
 double settle_angle_rad(const SettleCriterion& c, const std::array<std::array<double, 3>, 3>& C_OB,
                         const std::array<double, 3>& B_B);
 
-/// The settle angle [rad] at a simulator's current state: its C_OB, and its field policy's field at its time
-/// rotated into body axes (computed from the field model, so it is defined whether or not a magnetic
-/// torque is on). Sim is any attsim::Simulator<T, ...>.
-template <typename Sim> double settle_angle_rad(const SettleCriterion& c, const Sim& sim) {
-  const auto& sys = sim.dynamics();
-  const auto C = sim.C_OB();
-  const auto B_O = sys.field.orbital(sys.arg_latitude0 + sys.omega0 * sim.time(), sim.time());
-  std::array<std::array<double, 3>, 3> C_OB{};
-  std::array<double, 3> B_B{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) C_OB[std::size_t(i)][std::size_t(j)] = double(C(i, j));
-  for (std::size_t j = 0; j < 3; ++j)
-    B_B[j] = C_OB[0][j] * double(B_O(0)) + C_OB[1][j] * double(B_O(1)) + C_OB[2][j] * double(B_O(2));
-  return settle_angle_rad(c, C_OB, B_B);
-}
-
-/// |omega_BO_B| [rad/s] of a simulator's current state.
-template <typename Sim> double relative_rate_norm(const Sim& sim) { return double(sim.omega_BO_B().norm()); }
-
 /// The default criterion of p: the magnet's direction (body z when the magnet is zero), the local
 /// field, 10°, one orbital period 2π/ω0.
 SettleCriterion default_settle_criterion(const SimulatorParams<double>& p);

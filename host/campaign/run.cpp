@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "attsim/core/constants.hpp"
+#include "attsim/sim/simulator.hpp"
+#include "scenario/scenario_simulator.hpp"
 #include "status_message.hpp"
 
 namespace attsim::campaign {
@@ -54,10 +56,57 @@ RunOutcome& firmware_failure(RunOutcome& out, Status s, double t_s) {
   return out;
 }
 
-RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop) {
-  auto none = [](const auto&) {};
-  return s.run.scalar == host::Scalar::float32 ? run_scenario_as<float>(s, settle, stop, none)
-                                               : run_scenario_as<double>(s, settle, stop, none);
+namespace {
+
+/// run_scenario on simulator type Sim.
+template <typename Sim>
+RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+                    const ReportObserver& observe) {
+  RunOutcome out;
+  Sim sim;
+  const Status init = host::init_from(sim, s);
+  if (init != Status::ok) return firmware_failure(out, init, 0.0);
+  const host::SettleCriterion criterion = settle_criterion(settle, s.params);
+  host::SettleTracker tracker(criterion);
+  EnergyDrift energy;
+  const std::uint64_t per = host::steps_per_output(s);
+  const std::uint64_t reports = host::total_steps(s) / per;
+  for (std::uint64_t k = 0;; ++k) {
+    const host::RunReport r = host::report_of(sim);
+    if (observe) observe(r);
+    tracker.add(r.t_s, host::settle_angle_rad(criterion, r.C_OB, r.B_B), r.rate_BO_rad_s);
+    energy.add(r.energy_defined, r.energy_J);
+    if (k == reports || (settle.stop_when_settled && tracker.settled_for_window())) break;
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      out.status = RunStatus::interrupted;
+      return out;
+    }
+    for (std::uint64_t left = per; left > 0;) {
+      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerCall ? left : kStepsPerCall);
+      const Status st = sim.step(n);
+      if (st != Status::ok) return firmware_failure(out, st, double(sim.time()));
+      left -= n;
+      out.steps += n;
+    }
+  }
+  out.settle = tracker.metrics();
+  out.energy_drift = energy.drift();
+  return out;
+}
+
+template <typename T>
+RunOutcome run_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+                  const ReportObserver& observe) {
+  return host::with_scenario_simulator<T>(
+      s, [&](auto tag) { return run_with<typename decltype(tag)::type>(s, settle, stop, observe); });
+}
+
+}  // namespace
+
+RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+                        const ReportObserver& observe) {
+  return s.run.scalar == host::Scalar::float32 ? run_as<float>(s, settle, stop, observe)
+                                               : run_as<double>(s, settle, stop, observe);
 }
 
 }  // namespace attsim::campaign

@@ -1,6 +1,6 @@
 // run.hpp — one campaign run: the firmware over a scenario, with the run's metrics.
 //
-// The run is the on-board code (the scenario's simulator in T, scenario/scenario_simulator.hpp), stepped report by
+// The run is the on-board code (the scenario's simulator in its scalar, scenario/scenario_simulator.hpp), stepped report by
 // report (every run.output_every). At each report, time 0 included, the settle tracker takes the angle
 // between the criterion's body axis and its target and |omega_BO_B| (host/analysis/settling.hpp), and
 // the Jacobi integral E is sampled where it is defined. With stop_when_settled the run ends at the
@@ -11,14 +11,14 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "analysis/settling.hpp"
-#include "attsim/sim/simulator.hpp"
 #include "campaign/campaign_spec.hpp"
+#include "scenario/run_report.hpp"
 #include "scenario/scenario.hpp"
-#include "scenario/scenario_simulator.hpp"
 
 namespace attsim::campaign {
 
@@ -62,53 +62,12 @@ RunOutcome& firmware_failure(RunOutcome& out, Status s, double t_s);
 /// Steps per Simulator::step call (the firmware's limit per call is larger).
 inline constexpr std::uint64_t kStepsPerCall = 1u << 16;
 
-/// run_scenario_as on a given simulator type Sim.
-template <typename Sim, typename Sink>
-RunOutcome run_scenario_with(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
-  using T = typename Sim::ModelSetType::Scalar;
-  RunOutcome out;
-  Sim sim;
-  const Status init = host::init_from(sim, s);
-  if (init != Status::ok) return firmware_failure(out, init, 0.0);
-  const host::SettleCriterion criterion = settle_criterion(settle, s.params);
-  host::SettleTracker tracker(criterion);
-  EnergyDrift energy;
-  const std::uint64_t per = host::steps_per_output(s);
-  const std::uint64_t reports = host::total_steps(s) / per;
-  for (std::uint64_t k = 0;; ++k) {
-    sink(static_cast<const Sim&>(sim));
-    tracker.add(double(sim.time()), host::settle_angle_rad(criterion, sim), host::relative_rate_norm(sim));
-    T e = T(0);
-    const bool defined = sim.energy(e) == Status::ok;
-    energy.add(defined, double(e));
-    if (k == reports || (settle.stop_when_settled && tracker.settled_for_window())) break;
-    if (stop && stop->load(std::memory_order_relaxed)) {
-      out.status = RunStatus::interrupted;
-      return out;
-    }
-    for (std::uint64_t left = per; left > 0;) {
-      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerCall ? left : kStepsPerCall);
-      const Status st = sim.step(n);
-      if (st != Status::ok) return firmware_failure(out, st, double(sim.time()));
-      left -= n;
-      out.steps += n;
-    }
-  }
-  out.settle = tracker.metrics();
-  out.energy_drift = energy.drift();
-  return out;
-}
+/// Sees the simulator's report at every report of a run, time 0 included.
+using ReportObserver = std::function<void(const host::RunReport& r)>;
 
-/// Runs the scenario in scalar T on its simulator (scenario/scenario_simulator.hpp); `stop` (may be null)
-/// is polled between reports; sink(sim) sees the simulator at every report, time 0 included.
-template <typename T, typename Sink>
-RunOutcome run_scenario_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop, Sink&& sink) {
-  return host::with_scenario_simulator<T>(s, [&](auto tag) {
-    return run_scenario_with<typename decltype(tag)::type>(s, settle, stop, sink);
-  });
-}
-
-/// run_scenario_as in the scenario's scalar, without a sink.
-RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop);
+/// Runs the scenario in its scalar on its simulator (scenario/scenario_simulator.hpp, compiled in run.cpp
+/// only); `stop` (may be null) is polled between reports; `observe` (may be empty) sees every report.
+RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+                        const ReportObserver& observe = {});
 
 }  // namespace attsim::campaign

@@ -24,7 +24,7 @@ target_include_directories(attsim_host_version PUBLIC ${PROJECT_SOURCE_DIR}/host
 target_compile_options(attsim_host_version PRIVATE ${ATTSIM_WARNINGS})
 
 add_library(attsim_host_cli STATIC cli_support.cpp atomic_file.cpp interrupt.cpp progress_bar.cpp output_files.cpp
-            json_writer.cpp plots.cpp comparison.cpp convergence.cpp)
+            json_writer.cpp plots.cpp comparison.cpp convergence.cpp firmware_run.cpp trajectory_csv.cpp)
 target_include_directories(attsim_host_cli PUBLIC ${PROJECT_SOURCE_DIR}/host ${ATTSIM_CLI11_INCLUDE_DIR})
 target_link_libraries(attsim_host_cli PUBLIC attsim_host_scenario attsim_host_reference attsim_host_analysis attsim_host_version
                       attsim::firmware)

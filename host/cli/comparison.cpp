@@ -3,9 +3,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <type_traits>
 
+#include "attsim/dynamics/jacobi_integral.hpp"
+#include "attsim/sim/simulator.hpp"
 #include "cli/attitude_error.hpp"
 #include "cli/firmware_run.hpp"
+#include "cli/interrupt.hpp"
+#include "scenario/params_cast.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -72,24 +77,26 @@ template <typename T> FirmwareErrors firmware_errors(const host::Scenario& s, co
   bool energy_ok = true;
   double sum_sq = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const FirmwareRunStatus r = run_firmware<T>(s, [&](std::uint64_t k, const auto& sim) {
+  const host::Scalar scalar = std::is_same_v<T, float> ? host::Scalar::float32 : host::Scalar::float64;
+  const FirmwareRunStatus r = run_firmware(s, scalar, [&](std::uint64_t k, const host::RunReport& report) {
     const reference::ReferenceSample& x = ref.samples[static_cast<std::size_t>(k)];
-    const Vec4<Real> q = sim.q_OB().template cast<Real>();
+    const Vec4<Real> q(Real(report.q_OB[0]), Real(report.q_OB[1]), Real(report.q_OB[2]), Real(report.q_OB[3]));
+    const Vec3<Real> w(Real(report.omega_BN_B[0]), Real(report.omega_BN_B[1]), Real(report.omega_BN_B[2]));
     const double angle = static_cast<double>(attitude_error_angle(q, x.C_OB));
-    const double rate = static_cast<double>((sim.omega_BN_B().template cast<Real>() - x.omega_BN_B).norm());
+    const double rate = static_cast<double>((w - x.omega_BN_B).norm());
     e.angle_error_rad.push_back(angle);
     e.rate_error_rad_s.push_back(rate);
     e.max_angle_error_rad = std::fmax(e.max_angle_error_rad, angle);
     e.max_rate_error_rad_s = std::fmax(e.max_rate_error_rad_s, rate);
     sum_sq += angle * angle;
     e.max_quaternion_norm_error = std::fmax(e.max_quaternion_norm_error, static_cast<double>(std::fabs(q.norm() - 1)));
-    T energy_k = T(0);
-    if (sim.energy(energy_k) == Status::ok) {
-      energy.push_back(static_cast<double>(energy_k));
+    if (report.energy_defined) {
+      energy.push_back(report.energy_J);
     } else {
       energy_ok = false;
     }
-    e.steps = sim.ticks();
+    e.steps = report.ticks;
+    return true;
   });
   e.wall_time_s = seconds_since(t0);
   e.status = r.status;

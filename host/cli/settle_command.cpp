@@ -66,21 +66,16 @@ void run_settle(const SettleOptions& o) {
   const double r2d = 180.0 / Constants<double>::pi;
   const auto t0 = std::chrono::steady_clock::now();
   ProgressBar bar("settle", !o.quiet);
-  const auto sink = [&](std::uint64_t k, const auto& sim) {
+  const auto sink = [&](std::uint64_t k, const host::RunReport& report) {
     const double t = static_cast<double>(k) * s.run.output_every;
-    const double angle = host::settle_angle_rad(c, sim);
-    const double rate = host::relative_rate_norm(sim);
+    const double angle = host::settle_angle_rad(c, report.C_OB, report.B_B);
+    const double rate = report.rate_BO_rad_s;
     tracker.add(t, angle, rate);
     rows.push_back({t, angle * r2d, rate});
     return !tracker.settled_for_window();
   };
   const auto progress = [&](std::uint64_t done, std::uint64_t total) { bar.update(done, total); };
-  FirmwareRunStatus r;
-  if (s.run.scalar == host::Scalar::float32) {
-    r = run_firmware<float>(s, sink, progress);
-  } else {
-    r = run_firmware<double>(s, sink, progress);
-  }
+  const FirmwareRunStatus r = run_firmware(s, s.run.scalar, sink, progress);
   bar.finish();
   if (r.interrupted) fail_if_interrupted("settle");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -36,7 +36,7 @@ std::string stdout_written(std::uint64_t rows, double last_t) {
   return buf;
 }
 
-template <typename T> void simulate(const host::Scenario& s, const SimulateOptions& o) {
+void simulate(const host::Scenario& s, const SimulateOptions& o) {
   AtomicFile file;  // with -o: removed unless committed, whatever ends the run
   std::FILE* out = stdout;
   const bool to_file = !o.output.empty();
@@ -48,12 +48,13 @@ template <typename T> void simulate(const host::Scenario& s, const SimulateOptio
   std::uint64_t rows = 0;
   double last_t = 0;
   ProgressBar bar("simulate", !o.quiet);
-  const FirmwareRunStatus r = run_firmware<T>(
-      s,
-      [&](std::uint64_t, const auto& sim) {
-        write_trajectory_row(out, sim);
+  const FirmwareRunStatus r = run_firmware(
+      s, s.run.scalar,
+      [&](std::uint64_t, const host::RunReport& report) {
+        write_trajectory_row(out, report);
         ++rows;
-        last_t = double(sim.time());
+        last_t = report.t_s;
+        return true;
       },
       [&](std::uint64_t done, std::uint64_t total) { bar.update(done, total); });
   bar.finish();
@@ -89,12 +90,7 @@ void add_simulate_command(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "CSV file to write (standard output when omitted)");
   sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
   sub->callback([o] {
-    const host::Scenario s = load_scenario_or_fail("simulate", o->scenario);
-    if (s.run.scalar == host::Scalar::float32) {
-      simulate<float>(s, *o);
-    } else {
-      simulate<double>(s, *o);
-    }
+    simulate(load_scenario_or_fail("simulate", o->scenario), *o);
   });
 }
 

@@ -109,10 +109,8 @@ void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionP
   if (!file.open(o.output)) fail(kVerb, file.error());
   const host::Scenario& sc = *r.scenario;
   write_trajectory_header(file.stream(), sc.passive.rods.enabled ? sc.passive.rods.count : 0);
-  auto sink = [&](const auto& sim) { write_trajectory_row(file.stream(), sim); };
-  const RunOutcome out = r.scenario->run.scalar == host::Scalar::float32
-                             ? run_scenario_as<float>(*r.scenario, spec.settle, nullptr, sink)
-                             : run_scenario_as<double>(*r.scenario, spec.settle, nullptr, sink);
+  const RunOutcome out = run_scenario(sc, spec.settle, nullptr,
+                                     [&](const host::RunReport& report) { write_trajectory_row(file.stream(), report); });
   if (!file.commit()) fail(kVerb, file.error());
   std::printf("%s\n%s\n", table.header().c_str(), table.row(k, out, drawn).c_str());
   std::fflush(stdout);

@@ -6,6 +6,7 @@
 
 #include "analysis/settling.hpp"
 #include "attsim/sim/simulator.hpp"
+#include "scenario/run_report.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -129,7 +130,7 @@ TEST(SettleAngle, TheAngleToTheFieldUsesTheBodyAxisFieldAndNotTheAttitude) {
   CHECK_TRUE(std::isnan(attsim::host::angle_between_rad({1, 0, 0}, {0, 0, 0})));
 }
 
-TEST(SettleAngle, AtASimulatorStateTheFieldIsTheDipoleOfTheOrbitRotatedIntoBodyAxes) {
+TEST(SettleAngle, InASimulatorsReportTheFieldIsTheDipoleOfTheOrbitRotatedIntoBodyAxes) {
   // Polar orbit: B_O = B0 (sin i cos u, cos i, −2 sin i sin u) = B0 (1, 0, 0) at u = 0 and B0 (0, 0, −2) at
   // u = π/2. The body is turned about the orbit normal Y by θ and turns with O (omega_BO = 0, no torque),
   // so body x = (cos θ, 0, −sin θ) in O: θ from the field at u = 0, π/2 − θ a quarter orbit later.
@@ -145,10 +146,12 @@ TEST(SettleAngle, AtASimulatorStateTheFieldIsTheDipoleOfTheOrbitRotatedIntoBodyA
   attsim::Simulator<double> sim;
   CHECK_TRUE(sim.init(p) == attsim::Status::ok);
   const SettleCriterion c = criterion(10, 1);
-  DOUBLES_EQUAL(theta, attsim::host::settle_angle_rad(c, sim), 1e-12);
-  DOUBLES_EQUAL(0, attsim::host::relative_rate_norm(sim), 1e-18);
+  const attsim::host::RunReport r0 = attsim::host::report_of(sim);
+  DOUBLES_EQUAL(theta, attsim::host::settle_angle_rad(c, r0.C_OB, r0.B_B), 1e-12);
+  DOUBLES_EQUAL(0, r0.rate_BO_rad_s, 1e-18);
   CHECK_TRUE(sim.step(n) == attsim::Status::ok);
-  DOUBLES_EQUAL(pi / 2 - theta, attsim::host::settle_angle_rad(c, sim), 1e-9);
+  const attsim::host::RunReport r1 = attsim::host::report_of(sim);
+  DOUBLES_EQUAL(pi / 2 - theta, attsim::host::settle_angle_rad(c, r1.C_OB, r1.B_B), 1e-9);
 }
 
 TEST(SettleAngle, TheDefaultCriterionIsTheMagnetDirectionTheFieldTenDegreesAndOneOrbit) {

@@ -40,15 +40,22 @@ Scenario load(const std::string& name) {
 
 /// Max attitude angle between the firmware (double) runs of a and b, report by report.
 double firmware_difference(const Scenario& a, const Scenario& b) {
+  const auto quaternion = [](const attsim::host::RunReport& r) {
+    return attsim::Vec4<double>(r.q_OB[0], r.q_OB[1], r.q_OB[2], r.q_OB[3]);
+  };
   std::vector<attsim::Vec4<double>> qa;
-  attsim::cli::run_firmware<double>(a, [&](std::uint64_t, const auto& sim) { qa.push_back(sim.q_OB()); });
+  attsim::cli::run_firmware(a, attsim::host::Scalar::float64, [&](std::uint64_t, const attsim::host::RunReport& r) {
+    qa.push_back(quaternion(r));
+    return true;
+  });
   double worst = 0;
   std::size_t k = 0;
-  attsim::cli::run_firmware<double>(b, [&](std::uint64_t, const auto& sim) {
+  attsim::cli::run_firmware(b, attsim::host::Scalar::float64, [&](std::uint64_t, const attsim::host::RunReport& r) {
     // The rotation angle between unit quaternions q and ±p is 4 asin(|q ∓ p| / 2) (no acos near 1).
-    const attsim::Vec4<double> q = sim.q_OB(), p = qa[k++];
+    const attsim::Vec4<double> q = quaternion(r), p = qa[k++];
     const double d = std::fmin((q - p).norm(), (q + p).norm());
     worst = std::fmax(worst, 4.0 * std::asin(std::fmin(1.0, d / 2.0)));
+    return true;
   });
   return worst;
 }
