@@ -47,7 +47,7 @@ cross: deps
 	  case " $(CROSS_BUILD_ONLY) " in *" $$t "*) ;; *) ctest --preset cross-$$t -j $(JOBS);; esac; \
 	done
 	/usr/bin/python3 tests/cross/check_image.py --table $(foreach t,$(CROSS_TARGETS),build/cross-$(t)/tests/cross/budgets_*.json) \
-	  $(wildcard build/cross-*/tests/cross/closed_loop/budgets_*.json)
+	  build/cross-*/tests/cross/closed_loop/budgets_*.json
 
 # Performance (docs/performance.md; not part of make test): host benchmarks (attsim, Boost.Odeint, plain),
 # the flop count, instructions per step on Cortex-M4F/M7 under qemu, the work-precision table; writes

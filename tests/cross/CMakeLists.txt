@@ -83,18 +83,111 @@ else()
   set(program_suffix "")
 endif()
 
+# attsim_cross_program(<name> SOURCES <src>... [DEFINES <def>...] [LIB <firmware lib>] [DIR <dir>]): a C check
+# program for the target (bare-metal image or Linux program), linked with its map and unused sections dropped.
+function(attsim_cross_program name)
+  cmake_parse_arguments(ARG "" "LIB;DIR" "SOURCES;DEFINES" ${ARGN})
+  if(NOT ARG_LIB)
+    set(ARG_LIB attsim::firmware)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} ${console})
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
+  if(ARG_DIR)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${ARG_DIR})
+  endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFINES})
+  target_compile_options(${name} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
+  target_link_libraries(${name} PRIVATE ${ARG_LIB} ${console_libs})
+  target_link_options(${name} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${name}>.map)
+endfunction()
+
+# attsim_size_probe(<name> SCALAR <s> [DEFINES <def>...]): the object whose symbol sizes give sizeof of a
+# simulator and its parts (simulator_size_probe.cpp, or SOURCE).
+function(attsim_size_probe name)
+  cmake_parse_arguments(ARG "" "SCALAR;SOURCE" "DEFINES" ${ARGN})
+  if(NOT ARG_SOURCE)
+    set(ARG_SOURCE simulator_size_probe.cpp)
+  endif()
+  add_library(${name} OBJECT ${ARG_SOURCE})
+  target_link_libraries(${name} PRIVATE attsim::firmware)
+  target_compile_definitions(${name} PRIVATE ATTSIM_PROBE_SCALAR=${ARG_SCALAR} ${ARG_DEFINES}
+                             ${ATTSIM_FIRMWARE_DEFINITIONS})
+  target_compile_options(${name} PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
+endfunction()
+
+# attsim_image_check(<check target> PROGRAM <p> SCALAR <s> PROBE <probe> JSON <file> COMMENT <text>
+#                    [BUDGETS <row>...] [GOALS <row>...] [ARGS <check_image.py args>...]
+#                    [TARGET_NAME <name>] [CI_DIR <dir>]): check_image.py after every link of p (forbidden
+# symbols, budgets: the build fails past one), its figures in JSON. Floats refuse double arithmetic where the
+# target asks (ATTSIM_CROSS_FORBID_DOUBLE); bare-metal images are checked whole, Linux programs by the
+# firmware archive's share.
+function(attsim_image_check check)
+  cmake_parse_arguments(ARG "" "PROGRAM;SCALAR;PROBE;JSON;COMMENT;TARGET_NAME;CI_DIR" "BUDGETS;GOALS;ARGS" ${ARGN})
+  if(NOT ARG_TARGET_NAME)
+    set(ARG_TARGET_NAME ${ATTSIM_CROSS_TARGET})
+  endif()
+  if(NOT ARG_CI_DIR)
+    set(ARG_CI_DIR ${firmware_objects_dir})
+  endif()
+  set(args ${ARG_ARGS})
+  foreach(item IN LISTS ARG_BUDGETS)
+    list(APPEND args --budget ${item})
+  endforeach()
+  foreach(item IN LISTS ARG_GOALS)
+    list(APPEND args --goal ${item})
+  endforeach()
+  if(ATTSIM_CROSS_FORBID_DOUBLE AND ARG_SCALAR STREQUAL "float")
+    list(APPEND args --forbid-double)
+  endif()
+  if(ATTSIM_CROSS_BAREMETAL)
+    list(APPEND args --whole-image)
+  else()
+    list(APPEND args --archive $<TARGET_FILE:attsim_firmware>)
+  endif()
+  add_custom_command(
+    OUTPUT ${ARG_JSON}
+    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ARG_TARGET_NAME}
+            --scalar ${ARG_SCALAR} --elf $<TARGET_FILE:${ARG_PROGRAM}> --map $<TARGET_FILE:${ARG_PROGRAM}>.map
+            --nm ${CMAKE_NM} --ci-dir ${ARG_CI_DIR} --probe $<TARGET_OBJECTS:${ARG_PROBE}> ${args} --json ${ARG_JSON}
+    DEPENDS ${ARG_PROGRAM} ${ARG_PROBE} $<TARGET_OBJECTS:${ARG_PROBE}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
+    COMMENT "Image check and budgets: ${ARG_COMMENT}"
+    VERBATIM)
+  add_custom_target(${check} ALL DEPENDS ${ARG_JSON})
+endfunction()
+
+# The command that runs a program on the target ('|'-separated, for run_twice.cmake), or "" on a
+# build-only target.
+function(attsim_cross_run out program)
+  if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
+    set(run "${ATTSIM_QEMU_SYSTEM_ARM}|-M|${ATTSIM_CROSS_QEMU_MACHINE}|-nographic|-monitor|none|-serial|none"
+            "|-semihosting-config|enable=on,target=native|-kernel|$<TARGET_FILE:${program}>")
+    string(REPLACE ";" "" run "${run}")
+  elseif(NOT ATTSIM_CROSS_BAREMETAL)
+    string(REPLACE ";" "|" run "${CMAKE_CROSSCOMPILING_EMULATOR};$<TARGET_FILE:${program}>")
+  else()
+    set(run "")
+  endif()
+  set(${out} "${run}" PARENT_SCOPE)
+endfunction()
+
+# The command itself (a list), for add_test.
+function(attsim_cross_command out program)
+  attsim_cross_run(run ${program})
+  string(REPLACE "|" ";" run "${run}")
+  set(${out} "${run}" PARENT_SCOPE)
+endfunction()
+
 foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
   string(TOUPPER ${scalar} SCALAR)
   string(SUBSTRING ${scalar} 0 1 scalar_suffix)
-  set(program attsim_golden_${scalar})
 
-  add_executable(${program} golden_check.c golden_scenarios.c golden_run.c ${console})
-  set_target_properties(${program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
-  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${golden_dir})
-  target_compile_definitions(${program} PRIVATE GOLDEN_SCALAR_${SCALAR} GOLDEN_TARGET_NAME="${ATTSIM_CROSS_TARGET}")
-  target_compile_options(${program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
-  target_link_libraries(${program} PRIVATE attsim::firmware ${console_libs})
-  target_link_options(${program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${program}>.map)
+  # The golden check: the whole public C API against the host's golden vectors.
+  set(program attsim_golden_${scalar})
+  attsim_cross_program(${program} SOURCES golden_check.c golden_scenarios.c golden_run.c
+                       DEFINES GOLDEN_SCALAR_${SCALAR} GOLDEN_TARGET_NAME="${ATTSIM_CROSS_TARGET}")
+  target_include_directories(${program} PRIVATE ${golden_dir})
   add_dependencies(${program} attsim_golden_vectors)
   if(ATTSIM_CROSS_BAREMETAL)
     target_compile_definitions(${program} PRIVATE GOLDEN_MEASURE_STACK)
@@ -105,145 +198,50 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
       target_compile_definitions(${program} PRIVATE GOLDEN_STACK_GOAL=${ATTSIM_CROSS_PAINTED_GOAL}u)
     endif()
   endif()
-
-  # sizeof(Simulator<scalar>) and its parts, read from this object's symbol sizes.
-  add_library(attsim_size_probe_${scalar} OBJECT simulator_size_probe.cpp)
-  target_link_libraries(attsim_size_probe_${scalar} PRIVATE attsim::firmware)
-  target_compile_definitions(attsim_size_probe_${scalar} PRIVATE ATTSIM_PROBE_SCALAR=${scalar}
-                             ${ATTSIM_FIRMWARE_DEFINITIONS})
-  target_compile_options(attsim_size_probe_${scalar} PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
-
-  # Forbidden symbols and budgets after every link: fails the build, prints the table.
-  set(budget_args "")
-  foreach(item IN LISTS ATTSIM_CROSS_BUDGET_${scalar})
-    list(APPEND budget_args --budget ${item})
-  endforeach()
-  foreach(item IN LISTS ATTSIM_CROSS_GOAL_${scalar})
-    list(APPEND budget_args --goal ${item})
-  endforeach()
-  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
-    list(APPEND budget_args --forbid-double)
-  endif()
-  if(ATTSIM_CROSS_BAREMETAL)
-    list(APPEND budget_args --whole-image)
-  else()
-    list(APPEND budget_args --archive $<TARGET_FILE:attsim_firmware>)
-  endif()
-  set(figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_${scalar}.json)
-  add_custom_command(
-    OUTPUT ${figures}
-    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
-            --scalar ${scalar} --elf $<TARGET_FILE:${program}> --map $<TARGET_FILE:${program}>.map
-            --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir} --probe $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
-            ${budget_args} --json ${figures}
-    DEPENDS ${program} attsim_size_probe_${scalar} $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
-    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar}"
-    VERBATIM)
-  add_custom_target(attsim_image_check_${scalar} ALL DEPENDS ${figures})
+  attsim_size_probe(attsim_size_probe_${scalar} SCALAR ${scalar})
+  attsim_image_check(attsim_image_check_${scalar} PROGRAM ${program} SCALAR ${scalar}
+                     PROBE attsim_size_probe_${scalar} JSON ${CMAKE_CURRENT_BINARY_DIR}/budgets_${scalar}.json
+                     BUDGETS ${ATTSIM_CROSS_BUDGET_${scalar}} GOALS ${ATTSIM_CROSS_GOAL_${scalar}}
+                     COMMENT "${ATTSIM_CROSS_TARGET} ${scalar}")
 
   # The passive-magnetic C API (hysteresis rods, eddy currents): a program of its own with its own budget
   # row (config "rods": text, state, the call-graph stack of attsim_passive_step_<s>), run once where the
   # target can run.
   set(passive attsim_passive_${scalar})
-  add_executable(${passive} passive_check.c ${console})
-  set_target_properties(${passive} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
-  target_include_directories(${passive} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${passive} PRIVATE GOLDEN_SCALAR_${SCALAR})
-  target_compile_options(${passive} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
-  target_link_libraries(${passive} PRIVATE attsim::firmware ${console_libs})
-  target_link_options(${passive} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${passive}>.map)
-  add_library(attsim_passive_size_probe_${scalar} OBJECT passive_size_probe.cpp)
-  target_link_libraries(attsim_passive_size_probe_${scalar} PRIVATE attsim::firmware)
-  target_compile_definitions(attsim_passive_size_probe_${scalar} PRIVATE ATTSIM_PROBE_SCALAR=${scalar}
-                             ${ATTSIM_FIRMWARE_DEFINITIONS})
-  target_compile_options(attsim_passive_size_probe_${scalar} PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
-  set(passive_args "")
-  foreach(item IN LISTS ATTSIM_CROSS_PASSIVE_BUDGET_${scalar})
-    list(APPEND passive_args --budget ${item})
-  endforeach()
-  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
-    list(APPEND passive_args --forbid-double)
-  endif()
-  if(ATTSIM_CROSS_BAREMETAL)
-    list(APPEND passive_args --whole-image)
-  else()
-    list(APPEND passive_args --archive $<TARGET_FILE:attsim_firmware>)
-  endif()
-  string(SUBSTRING ${scalar} 0 1 s1)
-  set(passive_figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_passive_${scalar}.json)
-  add_custom_command(
-    OUTPUT ${passive_figures}
-    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
-            --scalar ${scalar} --config rods --root attsim_passive_step_${s1} --elf $<TARGET_FILE:${passive}>
-            --map $<TARGET_FILE:${passive}>.map --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir}
-            --probe $<TARGET_OBJECTS:attsim_passive_size_probe_${scalar}> ${passive_args} --json ${passive_figures}
-    DEPENDS ${passive} attsim_passive_size_probe_${scalar} $<TARGET_OBJECTS:attsim_passive_size_probe_${scalar}>
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
-    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar}, passive-magnetic set"
-    VERBATIM)
-  add_custom_target(attsim_passive_image_check_${scalar} ALL DEPENDS ${passive_figures})
-  if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
-    add_test(NAME cross_passive_${scalar}
-             COMMAND ${ATTSIM_QEMU_SYSTEM_ARM} -M ${ATTSIM_CROSS_QEMU_MACHINE} -nographic -monitor none
-                     -serial none -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:${passive}>)
-  elseif(NOT ATTSIM_CROSS_BAREMETAL)
-    add_test(NAME cross_passive_${scalar} COMMAND ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:${passive}>)
-  endif()
-  if(TEST cross_passive_${scalar})
+  attsim_cross_program(${passive} SOURCES passive_check.c DEFINES GOLDEN_SCALAR_${SCALAR})
+  attsim_size_probe(attsim_passive_size_probe_${scalar} SCALAR ${scalar} SOURCE passive_size_probe.cpp)
+  attsim_image_check(attsim_passive_image_check_${scalar} PROGRAM ${passive} SCALAR ${scalar}
+                     PROBE attsim_passive_size_probe_${scalar}
+                     JSON ${CMAKE_CURRENT_BINARY_DIR}/budgets_passive_${scalar}.json
+                     BUDGETS ${ATTSIM_CROSS_PASSIVE_BUDGET_${scalar}}
+                     ARGS --config rods --root attsim_passive_step_${scalar_suffix}
+                     COMMENT "${ATTSIM_CROSS_TARGET} ${scalar}, passive-magnetic set")
+  attsim_cross_command(passive_run ${passive})
+  if(passive_run)
+    add_test(NAME cross_passive_${scalar} COMMAND ${passive_run})
     set_tests_properties(cross_passive_${scalar} PROPERTIES PASS_REGULAR_EXPRESSION "passive check: ok" TIMEOUT 300)
   endif()
+
   # The IGRF configuration (docs/field.md): the IGRF-14 C API in a program of its own, its own budget row.
   set(igrf_program attsim_igrf_${scalar})
-  add_executable(${igrf_program} igrf_check.c ${console})
-  set_target_properties(${igrf_program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}")
-  target_include_directories(${igrf_program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${igrf_program} PRIVATE GOLDEN_SCALAR_${SCALAR})
-  target_compile_options(${igrf_program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
-  target_link_libraries(${igrf_program} PRIVATE attsim::firmware ${console_libs})
-  target_link_options(${igrf_program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${igrf_program}>.map)
-  set(igrf_budget_args "")
-  foreach(item IN LISTS ATTSIM_CROSS_IGRF_BUDGET_${scalar})
-    list(APPEND igrf_budget_args --budget ${item})
-  endforeach()
-  if(ATTSIM_CROSS_FORBID_DOUBLE AND scalar STREQUAL "float")
-    list(APPEND igrf_budget_args --forbid-double)
-  endif()
-  if(ATTSIM_CROSS_BAREMETAL)
-    list(APPEND igrf_budget_args --whole-image)
-  else()
-    list(APPEND igrf_budget_args --archive $<TARGET_FILE:attsim_firmware>)
-  endif()
-  set(igrf_figures ${CMAKE_CURRENT_BINARY_DIR}/budgets_igrf13_${scalar}.json)
-  add_custom_command(
-    OUTPUT ${igrf_figures}
-    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}
-            --scalar ${scalar} --config igrf13 --root attsim_igrf_field_${scalar_suffix} --state-part igrf13
-            --elf $<TARGET_FILE:${igrf_program}> --map $<TARGET_FILE:${igrf_program}>.map
-            --nm ${CMAKE_NM} --ci-dir ${firmware_objects_dir} --probe $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
-            ${igrf_budget_args} --json ${igrf_figures}
-    DEPENDS ${igrf_program} attsim_size_probe_${scalar} $<TARGET_OBJECTS:attsim_size_probe_${scalar}>
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
-    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} ${scalar} IGRF-14"
-    VERBATIM)
-  add_custom_target(attsim_image_check_igrf13_${scalar} ALL DEPENDS ${igrf_figures})
+  attsim_cross_program(${igrf_program} SOURCES igrf_check.c DEFINES GOLDEN_SCALAR_${SCALAR})
+  attsim_image_check(attsim_image_check_igrf13_${scalar} PROGRAM ${igrf_program} SCALAR ${scalar}
+                     PROBE attsim_size_probe_${scalar}
+                     JSON ${CMAKE_CURRENT_BINARY_DIR}/budgets_igrf13_${scalar}.json
+                     BUDGETS ${ATTSIM_CROSS_IGRF_BUDGET_${scalar}}
+                     ARGS --config igrf13 --root attsim_igrf_field_${scalar_suffix} --state-part igrf13
+                     COMMENT "${ATTSIM_CROSS_TARGET} ${scalar} IGRF-14")
 
-  # The golden check, run twice (bit-identical output), where the target can run.
-  set(output ${CMAKE_CURRENT_BINARY_DIR}/golden_${scalar}.out)
-  if(ATTSIM_CROSS_BAREMETAL AND ATTSIM_CROSS_QEMU_MACHINE)
-    find_program(ATTSIM_QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
-    set(run "${ATTSIM_QEMU_SYSTEM_ARM}|-M|${ATTSIM_CROSS_QEMU_MACHINE}|-nographic|-monitor|none|-serial|none"
-            "|-semihosting-config|enable=on,target=native|-kernel|$<TARGET_FILE:${program}>")
-  elseif(NOT ATTSIM_CROSS_BAREMETAL)
-    string(REPLACE ";" "|" run "${CMAKE_CROSSCOMPILING_EMULATOR};$<TARGET_FILE:${program}>")
-  else()
+  # The golden and IGRF checks, each run twice (bit-identical output), where the target can run.
+  attsim_cross_run(run ${program})
+  if(NOT run)
     continue()  # build-only target
   endif()
-  string(REPLACE ";" "" run "${run}")
   add_test(NAME cross_golden_${scalar}
-           COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DOUTPUT=${output} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
+           COMMAND ${CMAKE_COMMAND} "-DRUN=${run}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/golden_${scalar}.out
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
   set_tests_properties(cross_golden_${scalar} PROPERTIES TIMEOUT 600)
-  string(REPLACE "$<TARGET_FILE:${program}>" "$<TARGET_FILE:${igrf_program}>" igrf_run "${run}")
+  attsim_cross_run(igrf_run ${igrf_program})
   add_test(NAME cross_igrf_${scalar}
            COMMAND ${CMAKE_COMMAND} "-DRUN=${igrf_run}" -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/igrf_${scalar}.out
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_twice.cmake)
@@ -257,41 +255,17 @@ if(ATTSIM_CROSS_CLOSED_LOOP AND ATTSIM_CROSS_BAREMETAL)
   set(program attsim_closed_loop_float)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/closed_loop)
   file(MAKE_DIRECTORY ${dir})
-  add_executable(${program} closed_loop_check.c ${console})
-  set_target_properties(${program} PROPERTIES LINKER_LANGUAGE C C_EXTENSIONS OFF SUFFIX "${program_suffix}"
-                        RUNTIME_OUTPUT_DIRECTORY ${dir})
-  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_options(${program} PRIVATE ${golden_c_options} -ffunction-sections -fdata-sections)
-  target_link_libraries(${program} PRIVATE attsim::firmware_closed_loop ${console_libs})
-  target_link_options(${program} PRIVATE -Wl,--gc-sections -Wl,-Map=$<TARGET_FILE:${program}>.map)
-
-  add_library(attsim_size_probe_closed_loop OBJECT simulator_size_probe.cpp)
-  target_link_libraries(attsim_size_probe_closed_loop PRIVATE attsim::firmware)
-  target_compile_definitions(attsim_size_probe_closed_loop PRIVATE ATTSIM_PROBE_SCALAR=float
-                             ATTSIM_PROBE_CLOSED_LOOP ${ATTSIM_FIRMWARE_DEFINITIONS})
-  target_compile_options(attsim_size_probe_closed_loop PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS})
-
-  set(budget_args "")
-  foreach(item IN LISTS ATTSIM_CROSS_CLOSED_LOOP_BUDGET)
-    list(APPEND budget_args --budget ${item})
-  endforeach()
-  set(figures ${dir}/budgets_float.json)
-  add_custom_command(
-    OUTPUT ${figures}
-    COMMAND ${ATTSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --target ${ATTSIM_CROSS_TARGET}-closed-loop
-            --scalar float --elf $<TARGET_FILE:${program}> --map $<TARGET_FILE:${program}>.map
-            --nm ${CMAKE_NM} --ci-dir ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware_closed_loop.dir
-            --probe $<TARGET_OBJECTS:attsim_size_probe_closed_loop> ${budget_args} --forbid-double --whole-image
-            --json ${figures}
-    DEPENDS ${program} attsim_size_probe_closed_loop $<TARGET_OBJECTS:attsim_size_probe_closed_loop>
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py ${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake
-    COMMENT "Image check and budgets: ${ATTSIM_CROSS_TARGET} float, closed loop"
-    VERBATIM)
-  add_custom_target(attsim_image_check_closed_loop ALL DEPENDS ${figures})
-  if(ATTSIM_CROSS_QEMU_MACHINE)
-    add_test(NAME cross_closed_loop_float
-             COMMAND ${ATTSIM_QEMU_SYSTEM_ARM} -M ${ATTSIM_CROSS_QEMU_MACHINE} -nographic -monitor none -serial none
-                     -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:${program}>)
+  attsim_cross_program(${program} SOURCES closed_loop_check.c LIB attsim::firmware_closed_loop DIR ${dir})
+  attsim_size_probe(attsim_size_probe_closed_loop SCALAR float DEFINES ATTSIM_PROBE_CLOSED_LOOP)
+  attsim_image_check(attsim_image_check_closed_loop PROGRAM ${program} SCALAR float
+                     PROBE attsim_size_probe_closed_loop JSON ${dir}/budgets_float.json
+                     BUDGETS ${ATTSIM_CROSS_CLOSED_LOOP_BUDGET} ARGS --forbid-double
+                     TARGET_NAME ${ATTSIM_CROSS_TARGET}-closed-loop
+                     CI_DIR ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware_closed_loop.dir
+                     COMMENT "${ATTSIM_CROSS_TARGET} float, closed loop")
+  attsim_cross_command(closed_loop_run ${program})
+  if(closed_loop_run)
+    add_test(NAME cross_closed_loop_float COMMAND ${closed_loop_run})
     set_tests_properties(cross_closed_loop_float PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
   endif()
 endif()
