@@ -55,8 +55,11 @@ cross: deps
 # runs what has a pass/fail answer without timing anything: the three implementations must agree, and
 # the flop counter must run.
 .PHONY: bench bench-build bench-check
-bench: bench-build                # the campaign bench's programs build here only (not in make test)
+bench: bench-build                # the campaign bench and the IGRF step image build here only (not in make test)
 	cmake --build build/host -j $(JOBS) --target attsim_bench_campaign attsim
+	cmake -S host/bench/target -B build/bench-m4f-igrf --toolchain $(CURDIR)/toolchains/cortex-m4f.cmake \
+	  -DATTSIM_BENCH_SCALAR=float -DATTSIM_BENCH_IGRF_STEP=ON
+	cmake --build build/bench-m4f-igrf -j $(JOBS)
 	/usr/bin/python3 host/bench/bench_report.py --out out/bench.json
 
 bench-check: bench-build

@@ -28,6 +28,7 @@ import time
 M4F_INSTRUCTION_GOAL = 2000  # issue 6: M4F float, all torques, instructions per step
 M4F_IGRF13_FIELD_GOAL = 3000  # issue 15: M4F float, one IGRF-14 evaluation at degree 13, instructions
 M4F_IGRF13_STEP_GOAL = 14000  # issue 15: M4F float, one RK4 step in IGRF-14 of degree 13 (all_inclined_igrf13)
+HOST_IGRF13_STEP_GOAL_NS = 1500  # issue 15: host double, one RK4 step in IGRF-14 of degree 13
 IGRF_DEGREES = (4, 8, 13)     # the field cases of the bench image (igrf<N>)
 FLOOR_FACTOR_GOAL = 2.0      # issue 6: host double all torques within 2x of the flop floor
 
@@ -211,6 +212,8 @@ def main():
     ap.add_argument("--host-build", default="build/host", help="host build directory (configured with ATTSIM_BUILD_BENCH=ON)")
     ap.add_argument("--m4f-build", default="build/bench-m4f", help="Cortex-M4F image build directory")
     ap.add_argument("--m7-build", default="build/bench-m7", help="Cortex-M7 image build directory")
+    ap.add_argument("--m4f-igrf-build", default="build/bench-m4f-igrf",
+                    help="Cortex-M4F image built with ATTSIM_BENCH_IGRF_STEP (the IGRF-14 step case)")
     ap.add_argument("--out", default="out/bench.json", help="JSON file to write")
     ap.add_argument("--repetitions", type=int, default=15, help="Google Benchmark repetitions")
     ap.add_argument("--min-time", type=float, default=0.1, help="[s] minimum time per repetition")
@@ -270,6 +273,14 @@ def main():
                                       f"-plugin {plugin} -d plugin -D LOG")
         for (kind, case), v in counts.items():
             {"step": insns, "rhs": rhs, "field": field}[kind][f"{prefix}_{scalar}_{case}"] = round(v, 1)
+    # The IGRF-14 degree-13 step has an image of its own (host/bench/target/bench_image.cpp): only its
+    # igrf13 step case is taken from it.
+    igrf_elf = os.path.join(a.m4f_igrf_build, "attsim_bench_image.elf")
+    result["commands"]["cortex-m4f_igrf_step"] = result["commands"]["cortex-m4f"].replace(
+        os.path.join(a.m4f_build, "attsim_bench_image.elf"), igrf_elf)
+    for (kind, case), v in target_counts(igrf_elf, "mps2-an386", plugin).items():
+        if kind == "step" and case.endswith("_igrf13"):
+            insns[f"cortex-m4f_float_{case}"] = round(v, 1)
     result["target_instructions_per_step"] = insns
     result["target_instructions_per_rhs"] = rhs
     result["target_instructions_per_field_evaluation"] = field
@@ -304,10 +315,12 @@ def main():
     m4f_igrf13 = field["cortex-m4f_float_igrf13"]
     result["goals"]["m4f_float_igrf13_field_instructions_le_3000"] = {
         "value": m4f_igrf13, "met": m4f_igrf13 <= M4F_IGRF13_FIELD_GOAL}
-    m4f_igrf13_step = insns.get("cortex-m4f_float_all_inclined_igrf13")  # only an ATTSIM_BENCH_IGRF_STEP image
-    if m4f_igrf13_step is not None:
-        result["goals"]["m4f_float_igrf13_step_instructions_le_14000"] = {
-            "value": m4f_igrf13_step, "met": m4f_igrf13_step <= M4F_IGRF13_STEP_GOAL}
+    host_igrf13_step = ns["double_all_inclined_igrf13"]
+    result["goals"]["host_double_igrf13_step_le_1500_ns"] = {
+        "value": host_igrf13_step, "met": host_igrf13_step <= HOST_IGRF13_STEP_GOAL_NS}
+    m4f_igrf13_step = insns["cortex-m4f_float_all_inclined_igrf13"]
+    result["goals"]["m4f_float_igrf13_step_instructions_le_14000"] = {
+        "value": m4f_igrf13_step, "met": m4f_igrf13_step <= M4F_IGRF13_STEP_GOAL}
 
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out + ".tmp", "w") as f:
@@ -340,6 +353,9 @@ def main():
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
            for c in cases])
+    print("targets: Cortex-M4F float, one RK4 step in IGRF-14 of degree 13 (all_inclined_igrf13, its own image): "
+          f"{insns['cortex-m4f_float_all_inclined_igrf13']:.0f} instructions; host (median CPU ns): "
+          f"double {ns['double_all_inclined_igrf13']:.0f}, float {ns['float_all_inclined_igrf13']:.0f}\n")
     table("targets: instructions per IGRF-14 field evaluation B_E(r_E), qemu TCG plugin; host ns (median CPU)",
           ["degree"] + [f"{p} {s}" for p, _, _, s in TARGETS] + ["host double ns", "host float ns"],
           [[str(n)] + [f"{field[f'{p}_{s}_igrf{n}']:.0f}" for p, _, _, s in TARGETS]

@@ -8,7 +8,7 @@
 // (throughput and latency: see those functions). A scalar-throughput probe (scalar/flops) gives the machine's
 // rate of independent scalar multiply-adds, the denominator of the flop floor (docs/performance.md).
 // field/<scalar>/igrf<N> times one IGRF-14 evaluation B_E(r_E) at degree N (docs/field.md), at points
-// taken in turn from a fixed set.
+// taken in turn from a fixed set; attsim/<scalar>/all_inclined_igrf13 one step in IGRF-14 of degree 13.
 // Run by host/bench/bench_report.py (make bench) with repetitions; any Google Benchmark flag works.
 #include <cmath>
 #include <cstdio>
@@ -20,6 +20,8 @@
 #include "odeint_runner.hpp"
 #include "plain_model.hpp"
 #include "attsim/field/igrf.hpp"
+#include "attsim/field/igrf_field.hpp"
+#include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator.hpp"
 
 namespace {
@@ -169,6 +171,25 @@ template <typename T, int N> void igrf_field(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// One RK4 step per iteration of the all_inclined satellite in IGRF-14 of degree 13 (epoch 2026.0,
+/// RAAN 1 rad, Earth rotation angle 0.5 rad at the epoch): the target images' case all_inclined_igrf13.
+template <typename T> void attsim_igrf_case(benchmark::State& state) {
+  attsim::Simulator<T, attsim::StandardModels<T>, attsim::IgrfField<T, 13>> sim;
+  attsim::IgrfFieldParams<T> f;
+  f.epoch = T(2026.0);
+  f.raan = T(1.0);
+  f.era_at_epoch = T(0.5);
+  if (sim.init(attsim::host::bench::bench_params<T>(TorqueMix::all_inclined), f) != attsim::Status::ok) {
+    state.SkipWithError("IGRF simulator refused its parameters");
+    return;
+  }
+  for (auto _ : state) {
+    sim.step(1);
+    benchmark::DoNotOptimize(sim.state());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 template <typename T> void register_all(const char* scalar) {
   for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
     const std::string suffix = std::string("/") + scalar + "/" + attsim::host::bench::mix_name(mix);
@@ -183,6 +204,7 @@ template <typename T> void register_all(const char* scalar) {
   benchmark::RegisterBenchmark((field + "4").c_str(), igrf_field<T, 4>);
   benchmark::RegisterBenchmark((field + "8").c_str(), igrf_field<T, 8>);
   benchmark::RegisterBenchmark((field + "13").c_str(), igrf_field<T, 13>);
+  benchmark::RegisterBenchmark((std::string("attsim/") + scalar + "/all_inclined_igrf13").c_str(), attsim_igrf_case<T>);
 }
 
 }  // namespace
