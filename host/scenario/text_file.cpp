@@ -32,7 +32,7 @@ TextFile read_text_file(const std::string& path, const char* kind) noexcept {
     f.ok = true;
   } catch (...) {
     f.text.clear();
-    f.error = path + ": cannot read the file";
+    f.error = path + ": cannot read the " + kind + " file";
   }
   return f;
 }
