@@ -5,3 +5,5 @@ foreach(mode installed subdirectory)
                    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flight_app_test.cmake)
 endforeach()
+# Configuring and building a project from the sources takes ~30 s: a parallel ctest starts it first.
+set_tests_properties(install_flight_app_subdirectory PROPERTIES COST 30)

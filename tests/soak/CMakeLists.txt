@@ -7,3 +7,4 @@ target_compile_definitions(attsim_soak PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
 target_compile_options(attsim_soak PRIVATE ${ATTSIM_WARNINGS})
 
 attsim_add_test(soak_default_satellite_test soak_test.cpp)
+set_tests_properties(soak_default_satellite_test PROPERTIES COST 20)  # ~20 s under the sanitizers: start it early

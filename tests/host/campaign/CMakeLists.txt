@@ -13,6 +13,8 @@ if(TARGET attsim)
   foreach(c threads splits resume_refused interrupt rerun rods invalid_runs help)
     add_test(NAME host_campaign_cli_${c} COMMAND /usr/bin/python3 ${driver} ${c} ${common})
   endforeach()
+  # Three 100-run campaigns (~30 s under the sanitizers): a parallel ctest starts it among the first.
+  set_tests_properties(host_campaign_cli_interrupt PROPERTIES COST 30)
   file(GLOB bad_files ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.toml)
   foreach(f IN LISTS bad_files)
     get_filename_component(stem ${f} NAME_WE)

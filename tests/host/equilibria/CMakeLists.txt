@@ -13,6 +13,9 @@ set(equilibria_tests
 foreach(t IN LISTS equilibria_tests)
   attsim_add_test(host_equilibria_${t} ${t}.cpp LIBS attsim_host_equilibria)
 endforeach()
+# The two longest (under the sanitizers ~1 min and ~30 s): a parallel ctest starts the costliest first.
+set_tests_properties(host_equilibria_axisymmetric_test PROPERTIES COST 60)
+set_tests_properties(host_equilibria_finder_test PROPERTIES COST 30)
 
 # The verbs end to end: status and output of `attsim equilibria`, `map` and `branches` (about 2 s in all).
 if(TARGET attsim)

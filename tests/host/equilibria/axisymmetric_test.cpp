@@ -100,11 +100,12 @@ int expected_count(double m, double n) {
 
 int count(double m, double n) { return static_cast<int>(find_equilibria(paper2(m, n).p).equilibria.size()); }
 
-// The n in (lo, hi) where the numeric count drops from count(lo) to count(hi), by bisection.
+// The n in (lo, hi) where the numeric count drops from count(lo) to count(hi), by bisection: 16 halvings
+// of the 0.04 bracket below leave it 6.1e-7 wide, well inside the 1e-5 to which the astroid is checked.
 double bisect_count_change(double m, double lo, double hi) {
   const int c_lo = count(m, lo);
   CHECK(count(m, hi) < c_lo);
-  for (int k = 0; k < 22; ++k) {
+  for (int k = 0; k < 16; ++k) {
     const double mid = 0.5 * (lo + hi);
     (count(m, mid) == c_lo ? lo : hi) = mid;
   }
