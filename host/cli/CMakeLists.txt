@@ -1,10 +1,11 @@
-# host/cli — the `attsim` command line (contract 3). One verb per *_command.cpp, listed in main.cpp.
+# host/cli — the `attsim` command line (contract 3). One verb per *_command.{hpp,cpp}; main.cpp holds the
+# grammar of them all (the one unit that compiles CLI11).
 #
 # attsim_host_cli holds what verbs share (failure reporting, firmware runs, comparisons, output files);
 # a part that adds verbs (e.g. host/equilibria) builds them into its own library linking attsim_host_cli,
 # and registers it before this directory is processed with
 #   set_property(GLOBAL APPEND PROPERTY ATTSIM_CLI_VERB_LIBRARIES <its library>)
-# then declares and calls its add_<verb>_command in main.cpp.
+# then adds its verb to main.cpp.
 find_path(ATTSIM_CLI11_INCLUDE_DIR CLI/CLI.hpp)
 if(NOT ATTSIM_CLI11_INCLUDE_DIR)
   message(FATAL_ERROR "attsim: CLI11 not found (Debian: apt-get install libcli11-dev)")

@@ -3,16 +3,16 @@
 
 #include <cstdio>
 
-#include <CLI/CLI.hpp>
-
 #include "scenario/scenario_loader.hpp"
 
 namespace attsim::cli {
 
+void end_verb(int exit_code) { throw VerbExit{exit_code}; }
+
 void fail(const std::string& verb, const std::string& reason, int exit_code) {
   std::fprintf(stderr, "attsim %s: %s\n", verb.c_str(), reason.c_str());
   std::fflush(stderr);
-  throw CLI::RuntimeError(exit_code);
+  end_verb(exit_code);
 }
 
 host::Scenario load_scenario_or_fail(const std::string& verb, const std::string& path) {

@@ -7,11 +7,10 @@
 // run, 130/143 on SIGINT/SIGTERM. Each file is written whole through a temporary of its own, so runs at
 // once into one --out-dir each leave complete files (the last to finish wins, file by file); give each
 // its own.
-#include <cstdio>
-#include <memory>
-#include <string>
+#include "cli/compare_command.hpp"
 
-#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
 
 #include "cli/cli_support.hpp"
 #include "cli/comparison.hpp"
@@ -24,15 +23,6 @@
 
 namespace attsim::cli {
 namespace {
-
-struct CompareOptions {
-  std::string scenario;                 //!< file, or "" for the default
-  bool json = false;                    //!< one JSON object on stdout instead of the table
-  double tolerance = 1e-6;              //!< [rad] pass limit on the double run's max attitude error
-  double reference_tolerance = 1e-16;   //!< reference per-step tolerance
-  std::string out_dir = "out";          //!< where compare.csv and compare.png go
-  bool plot = true;                     //!< draw compare.png
-};
 
 JsonObject firmware_json(const FirmwareErrors& e) {
   JsonObject o;
@@ -111,6 +101,8 @@ void write_outputs(const Comparison& c, const CompareOptions& o, std::string& cs
   });
 }
 
+}  // namespace
+
 void run_compare(const CompareOptions& o) {
   if (!(o.tolerance > 0)) fail("compare", "--tolerance must be a positive angle in radians");
   if (!(o.reference_tolerance >= 1e-18 && o.reference_tolerance <= 1e-6)) {
@@ -170,20 +162,6 @@ void run_compare(const CompareOptions& o) {
                   c.double_run.max_angle_error_rad, o.tolerance);
     fail("compare", buf, kExitOutOfTolerance);
   }
-}
-
-}  // namespace
-
-void add_compare_command(CLI::App& app) {
-  auto o = std::make_shared<CompareOptions>();
-  CLI::App* sub = app.add_subcommand("compare", "Firmware RK4 in double and float against the high-accuracy reference");
-  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
-  sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
-  sub->add_option("--tolerance", o->tolerance, "Pass limit on the double run's max attitude error [rad]")->capture_default_str();
-  sub->add_option("--reference-tolerance", o->reference_tolerance, "Reference per-step tolerance")->capture_default_str();
-  sub->add_option("--out-dir", o->out_dir, "Directory for compare.csv and compare.png")->capture_default_str();
-  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw compare.png");
-  sub->callback([o] { run_compare(*o); });
 }
 
 }  // namespace attsim::cli

@@ -3,11 +3,10 @@
 // The firmware RK4 at dt, dt/2, …, dt/2^K (K = 5 by default; dt the scenario's step) against the
 // reference; the observed order per halving, out/converge.csv and a log-log out/converge.png (each
 // written whole; runs at once want their own --out-dir, as for compare).
-#include <cstdio>
-#include <memory>
-#include <string>
+#include "cli/converge_command.hpp"
 
-#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
 
 #include "cli/cli_support.hpp"
 #include "cli/convergence.hpp"
@@ -21,15 +20,7 @@
 namespace attsim::cli {
 namespace {
 
-struct ConvergeOptions {
-  std::string scenario;                 //!< file, or "" for the default
-  int halvings = 5;                     //!< K
-  bool json = false;                    //!< one JSON object on stdout instead of the table
-  std::string scalar;                   //!< "", "double" or "float" ("" = the scenario's run.scalar)
-  double reference_tolerance = 1e-16;   //!< reference per-step tolerance
-  std::string out_dir = "out";          //!< where converge.csv and converge.png go
-  bool plot = true;                     //!< draw converge.png
-};
+}  // namespace
 
 void run_converge(const ConvergeOptions& o) {
   if (o.halvings < 1 || o.halvings > 12) fail("converge", "--halvings must lie in [1, 12]");
@@ -105,22 +96,6 @@ void run_converge(const ConvergeOptions& o) {
   }
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim converge: %s\n", note.c_str());
-}
-
-}  // namespace
-
-void add_converge_command(CLI::App& app) {
-  auto o = std::make_shared<ConvergeOptions>();
-  CLI::App* sub = app.add_subcommand("converge", "Observed order of the firmware RK4 over halvings of the step");
-  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
-  sub->add_option("--halvings", o->halvings, "Number K of halvings of dt")->capture_default_str();
-  sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
-  sub->add_option("--scalar", o->scalar, "Firmware scalar (default: the scenario's run.scalar)")
-      ->check(CLI::IsMember({"double", "float"}));
-  sub->add_option("--reference-tolerance", o->reference_tolerance, "Reference per-step tolerance")->capture_default_str();
-  sub->add_option("--out-dir", o->out_dir, "Directory for converge.csv and converge.png")->capture_default_str();
-  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw converge.png");
-  sub->callback([o] { run_converge(*o); });
 }
 
 }  // namespace attsim::cli

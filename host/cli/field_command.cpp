@@ -7,12 +7,11 @@
 // the axes are the geocentric ones (north = −B_θ, east = B_φ, down = −B_r). The epoch is the decimal year
 // of the UTC time (utc_epoch.hpp). Prints north, east, down and total [nT], declination and inclination;
 // --json prints one object with the keys north_nT, east_nT, down_nT, total_nT and the inputs.
+#include "cli/field_command.hpp"
+
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "attsim/field/igrf.hpp"
 #include "cli/cli_support.hpp"
@@ -23,16 +22,6 @@
 
 namespace attsim::cli {
 namespace {
-
-struct FieldOptions {
-  double lat_deg = 0.0;     //!< [deg] latitude (geodetic unless geocentric)
-  double lon_deg = 0.0;     //!< [deg] east longitude
-  double alt_m = 0.0;       //!< [m] height above the ellipsoid (or the reference sphere)
-  std::string date;         //!< ISO 8601 UTC
-  bool geocentric = false;  //!< geocentric latitude and altitude above the reference sphere
-  int degree = 13;          //!< [-] truncation degree, 1..13
-  bool json = false;        //!< one JSON object
-};
 
 /// B_E [T] at r_E [m] for the decimal year, with the model truncated at `degree` (1..13).
 template <int N> Vec3<double> field_at(double year, const Vec3<double>& r_E) {
@@ -51,6 +40,8 @@ Vec3<double> field_of_degree(int degree, double year, const Vec3<double>& r_E, s
   static_cast<void>(found);  // the caller has checked the degree
   return b;
 }
+
+}  // namespace
 
 void run_field(const FieldOptions& o) {
   if (!std::isfinite(o.lat_deg) || std::fabs(o.lat_deg) > 90.0) fail("field", "--lat: must be within -90 to 90 degrees");
@@ -94,26 +85,6 @@ void run_field(const FieldOptions& o) {
   std::printf("  north   %12.3f nT\n  east    %12.3f nT\n  down    %12.3f nT\n  total   %12.3f nT\n", north, east,
               down, total);
   std::printf("  declination %.4f deg, inclination %.4f deg\n", declination, inclination);
-}
-
-}  // namespace
-
-void add_field_command(CLI::App& app) {
-  auto o = std::make_shared<FieldOptions>();
-  CLI::App* sub = app.add_subcommand("field", "The IGRF-14 geomagnetic field at one point and time");
-  sub->add_option("--lat", o->lat_deg, "Latitude [deg], geodetic (WGS 84) unless --geocentric")->required();
-  sub->add_option("--lon", o->lon_deg, "East longitude [deg]")->required();
-  sub->add_option("--alt", o->alt_m,
-                  "Altitude [m]: above the WGS 84 ellipsoid, or with --geocentric above the 6371.2 km sphere")
-      ->required();
-  sub->add_option("--date", o->date, "UTC time, ISO 8601: YYYY-MM-DD[THH:MM[:SS[.fff]]][Z], 1900 to 2030")
-      ->required();
-  sub->add_flag("--geocentric", o->geocentric, "Geocentric latitude, altitude and north-east-down axes");
-  sub->add_option("--degree", o->degree, "Maximum degree N of the model, 1 to 13")
-      ->check(CLI::Range(1, igrf14::max_degree))
-      ->capture_default_str();
-  sub->add_flag("--json", o->json, "Print one JSON object (north_nT, east_nT, down_nT, total_nT, ...)");
-  sub->callback([o] { run_field(*o); });
 }
 
 }  // namespace attsim::cli

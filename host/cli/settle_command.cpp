@@ -8,15 +8,14 @@
 // the analysis's default (magnet direction, field, 10°, one orbit) amended by the scenario's [settle].
 // Writes settle.csv (t, angle_deg, rate_BO_rad_s) and settle.png next to it (angle and |omega_BO| vs
 // time; days on the axis for runs over two days).
+#include "cli/settle_command.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "analysis/settling.hpp"
 #include "attsim/core/constants.hpp"
@@ -31,14 +30,6 @@
 
 namespace attsim::cli {
 namespace {
-
-struct SettleOptions {
-  std::string scenario;                 //!< file, or "" for the default
-  bool json = false;                    //!< one JSON object on stdout
-  std::string png = "out/settle.png";   //!< plot path (settle.csv is written beside it)
-  bool plot = true;                     //!< draw the plot
-  bool quiet = false;                   //!< no progress bar
-};
 
 /// The criterion of s: the analysis's default, amended by [settle].
 host::SettleCriterion criterion_of(const host::Scenario& s) {
@@ -56,6 +47,8 @@ host::SettleCriterion criterion_of(const host::Scenario& s) {
 struct Row {
   double t, angle_deg, rate;
 };
+
+}  // namespace
 
 void run_settle(const SettleOptions& o) {
   const host::Scenario s = load_scenario_or_fail("settle", o.scenario);
@@ -133,19 +126,6 @@ void run_settle(const SettleOptions& o) {
   }
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim settle: %s\n", note.c_str());
-}
-
-}  // namespace
-
-void add_settle_command(CLI::App& app) {
-  auto o = std::make_shared<SettleOptions>();
-  CLI::App* sub = app.add_subcommand("settle", "Propagate until the satellite has settled (or the scenario's duration)");
-  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
-  sub->add_flag("--json", o->json, "Print one JSON object instead of the summary");
-  sub->add_option("-o,--output", o->png, "Plot to write (settle.csv goes beside it)")->capture_default_str();
-  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw the plot");
-  sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
-  sub->callback([o] { run_settle(*o); });
 }
 
 }  // namespace attsim::cli

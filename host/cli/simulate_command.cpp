@@ -4,11 +4,10 @@
 // With -o the file appears whole or not at all (AtomicFile); on standard output the rows stream as they
 // are computed, and a run that stops early (a firmware error, SIGINT/SIGTERM) says on stderr how many
 // rows, up to which time, it wrote before it exits non-zero.
-#include <cstdio>
-#include <memory>
-#include <string>
+#include "cli/simulate_command.hpp"
 
-#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
 
 #include "cli/atomic_file.hpp"
 #include "cli/cli_support.hpp"
@@ -20,12 +19,6 @@
 
 namespace attsim::cli {
 namespace {
-
-struct SimulateOptions {
-  std::string scenario;  //!< file, or "" for the default
-  std::string output;    //!< CSV path, or "" for stdout
-  bool quiet = false;    //!< no progress bar
-};
 
 /// What a run put on standard output so far, said truthfully when it stops early.
 std::string stdout_written(std::uint64_t rows, double last_t) {
@@ -83,15 +76,8 @@ void simulate(const host::Scenario& s, const SimulateOptions& o) {
 
 }  // namespace
 
-void add_simulate_command(CLI::App& app) {
-  auto o = std::make_shared<SimulateOptions>();
-  CLI::App* sub = app.add_subcommand("simulate", "Run the firmware RK4 over a scenario and write its CSV (contract 2)");
-  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
-  sub->add_option("-o,--output", o->output, "CSV file to write (standard output when omitted)");
-  sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
-  sub->callback([o] {
-    simulate(load_scenario_or_fail("simulate", o->scenario), *o);
-  });
+void run_simulate(const SimulateOptions& o) {
+  simulate(load_scenario_or_fail("simulate", o.scenario), o);
 }
 
 }  // namespace attsim::cli

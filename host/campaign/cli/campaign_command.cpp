@@ -5,18 +5,17 @@
 // binary built with MPI: rank r of P takes every P-th run still to do (static, no master rank; each
 // rank's threads share its runs dynamically), rank 0 decides what is to do and merges at the end. Every
 // worker appends to its own shard; summary.csv and manifest.json are written by rank 0 from the shards.
+#include "campaign/cli/campaign_command.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <unistd.h>
-
-#include <CLI/CLI.hpp>
 
 #include "campaign/campaign_dir.hpp"
 #include "campaign/campaign_spec.hpp"
@@ -39,17 +38,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kVerb = "campaign";
 constexpr int kExitInterrupted = 130;  //!< 128 + SIGINT, what a shell reports for an interrupted process
-
-struct CampaignOptions {
-  std::string file;         //!< campaign TOML
-  std::string output;       //!< DIR (or the CSV with --rerun)
-  unsigned threads = 0;     //!< 0: one per core (one per rank under MPI)
-  bool resume = false;
-  std::string runs;         //!< "A:B"
-  long long rerun = -1;     //!< K, or −1
-  bool quiet = false;
-  bool no_plot = false;
-};
 
 bool read_bytes(const std::string& path, std::string& out) {
   std::ifstream in(path, std::ios::binary);
@@ -178,13 +166,15 @@ std::vector<std::uint64_t> decode(const std::string& s) {
   return v;
 }
 
-void campaign(const CampaignOptions& o) {
+}  // namespace
+
+void run_campaign(const CampaignOptions& o) {
   MpiWorld world;
   const bool root = world.rank() == 0;
   // Every rank reads the same files; only rank 0 speaks.
   auto fail_all = [&](const std::string& why, int code = kExitFailure) {
     if (root) fail(kVerb, why, code);
-    throw CLI::RuntimeError(code);
+    end_verb(code);
   };
   const CampaignLoad load = load_campaign_file(o.file);
   if (!load.ok()) fail_all(load.error);
@@ -255,8 +245,8 @@ void campaign(const CampaignOptions& o) {
   const std::uint64_t interrupted = world.sum(r.interrupted ? 1 : 0);
   world.barrier();
   if (!root) {
-    if (errors > 0) throw CLI::RuntimeError(kExitFailure);
-    if (interrupted > 0) throw CLI::RuntimeError(kExitInterrupted);
+    if (errors > 0) end_verb(kExitFailure);
+    if (interrupted > 0) end_verb(kExitInterrupted);
     return;
   }
   ShardContents c;
@@ -281,27 +271,6 @@ void campaign(const CampaignOptions& o) {
   }
   std::printf("attsim campaign: %s\n", counts.c_str());
   std::fflush(stdout);
-}
-
-}  // namespace
-
-void add_campaign_command(CLI::App& app) {
-  auto o = std::make_shared<CampaignOptions>();
-  const std::string mpi = MpiWorld::built_with_mpi()
-                              ? "MPI: built with MPI; under mpirun or srun each rank takes its share of the runs."
-                              : "MPI: not available (built without MPI): threads on one machine only.";
-  CLI::App* sub = app.add_subcommand(
-      "campaign", "Run a Monte Carlo campaign over dispersions of a base scenario (docs/campaigns.md). " + mpi);
-  sub->add_option("campaign", o->file, "Campaign file (TOML)")->required();
-  sub->add_option("-o,--output", o->output, "Output directory (default out/campaign); with --rerun, the run's CSV");
-  sub->add_option("--threads", o->threads, "Worker threads (default: one per core; one per rank under MPI)")
-      ->check(CLI::Range(1u, 4096u));
-  sub->add_flag("--resume", o->resume, "Run only what the output directory lacks (refused if the files changed)");
-  sub->add_option("--runs", o->runs, "Only runs A to B-1, as A:B");
-  sub->add_option("--rerun", o->rerun, "Run K again: its trajectory to -o FILE.csv, its summary row to stdout");
-  sub->add_flag("-q,--quiet", o->quiet, "No progress bar");
-  sub->add_flag("--no-plot", o->no_plot, "Do not draw summary.png");
-  sub->callback([o] { campaign(*o); });
 }
 
 }  // namespace attsim::cli

@@ -4,16 +4,15 @@
 // finder; branches whose second variation is positive definite drawn dashed, and the points where
 // paper 2's printed conditions (27)/(30) hold without it marked. The CSV goes beside the PNG. Prints the
 // bifurcation values of n (bisection on the numeric count) and the energy-minimum branches per case.
+#include "equilibria/cli/branches_command.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "attsim/equilibria/error.hpp"
 #include "attsim/equilibria/maps.hpp"
@@ -26,13 +25,7 @@
 namespace attsim::cli {
 namespace {
 
-struct BranchesOptions {
-  double m = 0.0;                     //!< paper 2's m (required)
-  std::string png;                    //!< plot; default out/branches_m<M>.png
-  int samples = 480;                  //!< values of n
-  std::vector<double> n_range{-6.0, 6.0};
-  bool plot = true;                   //!< draw the PNG
-};
+}  // namespace
 
 void run_branches(const BranchesOptions& o) {
   if (o.samples < 2 || o.samples > 100000) fail("branches", "--samples must lie in [2, 100000]");
@@ -95,19 +88,6 @@ void run_branches(const BranchesOptions& o) {
   std::printf("table: %s%s%s\n", csv.c_str(), plotted ? ", plot: " : "", plotted ? png.string().c_str() : "");
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim branches: %s\n", note.c_str());
-}
-
-}  // namespace
-
-void add_branches_command(CLI::App& app) {
-  auto o = std::make_shared<BranchesOptions>();
-  CLI::App* sub = app.add_subcommand("branches", "a11 of every equilibrium against n at fixed m (paper 2, Figs. 5-23)");
-  sub->add_option("--m", o->m, "Paper 2's m = h1/(A - B)")->required();
-  sub->add_option("-o,--output", o->png, "PNG to write (default out/branches_m<M>.png; the CSV goes beside it)");
-  sub->add_option("--samples", o->samples, "Values of n")->capture_default_str();
-  sub->add_option("--n-range", o->n_range, "Range of n")->expected(2)->capture_default_str();
-  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw the PNG");
-  sub->callback([o] { run_branches(*o); });
 }
 
 }  // namespace attsim::cli

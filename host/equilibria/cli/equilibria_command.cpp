@@ -5,13 +5,12 @@
 // (positive definite second variation of E) and the verdict of the linearisation. --verify runs the
 // firmware's RK4 from each equilibrium perturbed by 1e-3 rad for 20 orbits and exits with status 2 when a
 // run contradicts the classification.
+#include "equilibria/cli/equilibria_command.hpp"
+
 #include <chrono>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "attsim/equilibria/error.hpp"
 #include "attsim/equilibria/finder.hpp"
@@ -22,13 +21,7 @@
 namespace attsim::cli {
 namespace {
 
-struct EquilibriaOptions {
-  std::string scenario;                    //!< file, or "" for the default
-  bool json = false;                       //!< one JSON object on stdout instead of the table
-  bool verify = false;                     //!< run the firmware from each perturbed equilibrium
-  int starts = equilibria::FinderOptions{}.starts;  //!< first round of Newton starts
-  double orbits = equilibria::VerifyOptions{}.orbits;  //!< length of each verification run
-};
+}  // namespace
 
 void run_equilibria(const EquilibriaOptions& o) {
   if (o.starts < 8 || o.starts > 1000000) fail("equilibria", "--starts must lie in [8, 1000000]");
@@ -85,19 +78,6 @@ void run_equilibria(const EquilibriaOptions& o) {
   if (contradictions > 0)
     fail("equilibria", std::to_string(contradictions) + " RK4 run(s) contradict the linear classification",
          kExitOutOfTolerance);
-}
-
-}  // namespace
-
-void add_equilibria_command(CLI::App& app) {
-  auto o = std::make_shared<EquilibriaOptions>();
-  CLI::App* sub = app.add_subcommand("equilibria", "Every relative equilibrium in the orbital frame and its stability");
-  sub->add_option("scenario", o->scenario, "Scenario file (TOML); the built-in default when omitted");
-  sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
-  sub->add_flag("--verify", o->verify, "Check each classification with the firmware RK4 from a 1e-3 rad offset");
-  sub->add_option("--starts", o->starts, "First round of Newton starts on SO(3)")->capture_default_str();
-  sub->add_option("--orbits", o->orbits, "Length of each --verify run in orbits")->capture_default_str();
-  sub->callback([o] { run_equilibria(*o); });
 }
 
 }  // namespace attsim::cli

@@ -2,16 +2,15 @@
 //
 // The number of equilibria of the axisymmetric satellite with drag over the (m, n) plane, each cell by the
 // numeric finder (host/equilibria/maps.hpp); the CSV beside the PNG (same name, .csv); both astroids drawn.
+#include "equilibria/cli/map_command.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "attsim/equilibria/error.hpp"
 #include "attsim/equilibria/maps.hpp"
@@ -24,13 +23,7 @@
 namespace attsim::cli {
 namespace {
 
-struct MapOptions {
-  std::string png = "out/map.png";    //!< plot; the CSV goes beside it
-  int resolution = 64;                //!< cells along m and along n
-  std::vector<double> m_range{-4.0, 4.0};
-  std::vector<double> n_range{-4.0, 4.0};
-  bool plot = true;                   //!< draw the PNG
-};
+}  // namespace
 
 void run_map(const MapOptions& o) {
   equilibria::CountMapOptions mo;
@@ -82,19 +75,6 @@ void run_map(const MapOptions& o) {
               plotted ? o.png.c_str() : "");
   std::fflush(stdout);
   if (o.plot && !plotted) std::fprintf(stderr, "attsim map: %s\n", note.c_str());
-}
-
-}  // namespace
-
-void add_map_command(CLI::App& app) {
-  auto o = std::make_shared<MapOptions>();
-  CLI::App* sub = app.add_subcommand("map", "Number of equilibria over paper 2's (m, n) plane (its Fig. 4)");
-  sub->add_option("-o,--output", o->png, "PNG to write (the CSV goes beside it)")->capture_default_str();
-  sub->add_option("--resolution", o->resolution, "Cells along m and along n (64: about 4 s)")->capture_default_str();
-  sub->add_option("--m-range", o->m_range, "Range of m")->expected(2)->capture_default_str();
-  sub->add_option("--n-range", o->n_range, "Range of n")->expected(2)->capture_default_str();
-  sub->add_flag("--no-plot", [o](std::int64_t) { o->plot = false; }, "Do not draw the PNG");
-  sub->callback([o] { run_map(*o); });
 }
 
 }  // namespace attsim::cli
