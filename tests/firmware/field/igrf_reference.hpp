@@ -7,6 +7,7 @@
 // Earth-fixed Cartesian coordinates (no analytic derivative).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -81,11 +82,15 @@ struct IgrfFile {
   }
 };
 
-/// n! for n = 0..26 [-].
+/// n! for n = 0..26 [-]: the products 1·2·…·n, formed once.
 inline long double factorial(int n) {
-  long double f = 1.0L;
-  for (int i = 2; i <= n; ++i) f *= static_cast<long double>(i);
-  return f;
+  static const std::array<long double, 27> table = [] {
+    std::array<long double, 27> f{};
+    f[0] = 1.0L;
+    for (std::size_t i = 1; i < f.size(); ++i) f[i] = f[i - 1] * static_cast<long double>(i);
+    return f;
+  }();
+  return table[static_cast<std::size_t>(n)];
 }
 
 /// x^k for k >= 0 by repeated multiplication (0^0 = 1).
