@@ -17,6 +17,11 @@ endif()
 # The warning set and embedded flags applied to every firmware translation unit (library, tests, images).
 set(ATTSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     -Wdouble-promotion -Wcast-align -Wnull-dereference -Werror)
+# clang also refuses names reserved to the implementation (_Upper, __x, a global _x; macros too): the
+# asan, fuzz and lint builds check every unit for them.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  list(APPEND ATTSIM_WARNINGS -Wreserved-identifier -Wreserved-macro-identifier)
+endif()
 set(ATTSIM_WARNINGS "${ATTSIM_WARNINGS}" PARENT_SCOPE)
 set(ATTSIM_EMBEDDED_FLAGS -fno-exceptions -fno-rtti)
 set(ATTSIM_EMBEDDED_FLAGS "${ATTSIM_EMBEDDED_FLAGS}" PARENT_SCOPE)

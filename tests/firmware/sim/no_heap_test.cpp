@@ -8,6 +8,11 @@
 #include "attsim/sim/simulator.hpp"
 #include "default_satellite.hpp"
 
+// glibc's own entry points: their names are the implementation's, which is why this file may declare them.
+#if defined(__clang__)
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wreserved-identifier"
+#endif
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -15,6 +20,9 @@ void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 void __libc_free(void*);
 }
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 
 namespace {
 std::uint64_t g_allocations = 0;  // allocation calls seen since start

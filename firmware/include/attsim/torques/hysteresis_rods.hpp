@@ -118,7 +118,6 @@ template <typename T> struct HysteresisRodCoefficients {
 
 /// Up to Capacity rods; their flux densities B_i [T] are the model's state (one variable per rod of the
 /// capacity, so the state's size is known at compile time; rods past `count` stay at zero).
-// NOLINTNEXTLINE(bugprone-reserved-identifier): __i0 is the index of the implicit copy of `rods`
 template <typename T, int Capacity = 8> struct HysteresisRods {
   static_assert(Capacity > 0 && Capacity <= 32, "1 to 32 rods");
   bool enabled = false;              //!< include the rods
