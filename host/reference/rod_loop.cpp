@@ -10,7 +10,7 @@ namespace attsim::host::reference {
 Real steady_loop_area(const ReferenceRod<Real>& rod, Real H0, int cycles, Real tolerance) {
   namespace odeint = boost::numeric::odeint;
   using S = std::array<Real, 2>;  // (B / B_s, ∫ B dH)
-  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<S, Real, S, Real>>;
+  using LoopStepper = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<S, Real, S, Real>>;
   const Real two_pi = Real(6.28318530717958647692528676655900577L);
   const auto sys = [&](const S& x, S& dx, Real t) {
     const Real H = H0 * std::sin(two_pi * t), H_dot = two_pi * H0 * std::cos(two_pi * t);
@@ -18,7 +18,7 @@ Real steady_loop_area(const ReferenceRod<Real>& rod, Real H0, int cycles, Real t
     dx[0] = rod.flux_rate(B, H, H_dot) / rod.Bs;
     dx[1] = B * H_dot;
   };
-  Controlled stepper{Controlled::error_checker_type(tolerance, tolerance)};
+  LoopStepper stepper{LoopStepper::error_checker_type(tolerance, tolerance)};
   S x{rod.limb(0, true) / rod.Bs, 0};
   Real area_start = 0;
   for (int q = 0; q < 4 * cycles; ++q) {
