@@ -7,15 +7,24 @@ demo: host                        ## the main job: the firmware against the refe
 	./build/host/bin/attsim compare
 
 # make test runs each stage through tests/ci/stage, which times it; the table and the total close the run.
+# cross and bench-check run side by side (cross-and-bench-check): neither keeps both cores busy on its own
+# (configure steps, links, qemu runs) and nothing in bench-check is timed.
 STAGE = tests/ci/stage
-TEST_STAGES = host-build:host host-tests:host-tests asan:asan fuzz-short:fuzz-short lint:lint cross:cross \
-              bench-check:bench-check
-test:                             ## everything CI checks, with the wall time of each stage
+TEST_STAGES = host-build:host host-tests:host-tests asan:asan fuzz-short:fuzz-short lint:lint \
+              cross+bench-check:cross-and-bench-check
+test:                             ## everything CI checks, with the wall and CPU time of each stage
 	@rm -f build/make-test-stages.tsv
 	@for s in $(TEST_STAGES); do \
 	  $(STAGE) $${s%%:*} $(MAKE) --no-print-directory $${s#*:} || { $(STAGE) --summary; exit 1; }; \
 	done
 	@$(STAGE) --summary
+
+# Both at once, each one's output printed whole when it ends (--output-sync); the packages first, once.
+.PHONY: cross-and-bench-check
+cross-and-bench-check: deps
+	./.ci/install-deps cross
+	./.ci/install-deps bench
+	$(MAKE) --no-print-directory -j2 --output-sync=target cross bench-check
 
 .PHONY: host-tests
 host-tests: host

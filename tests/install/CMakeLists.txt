@@ -5,5 +5,6 @@ foreach(mode installed subdirectory)
                    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${mode}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/flight_app_test.cmake)
 endforeach()
-# Configuring and building a project from the sources takes ~30 s: a parallel ctest starts it first.
-set_tests_properties(install_flight_app_subdirectory PROPERTIES COST 30)
+# Building the library from its sources takes ~30 s of CPU, on 2 processes: a parallel ctest starts it first
+# and counts it as two.
+set_tests_properties(install_flight_app_subdirectory PROPERTIES COST 30 PROCESSORS 2)

@@ -14,7 +14,7 @@ else()
 endif()
 foreach(step
     "${CMAKE_COMMAND};-S;${SOURCE_DIR}/tests/install/flight_app;-B;${WORK_DIR}/build;${configure_args}"
-    "${CMAKE_COMMAND};--build;${WORK_DIR}/build;--target;flight_app"
+    "${CMAKE_COMMAND};--build;${WORK_DIR}/build;--target;flight_app;--parallel;2"
     "${WORK_DIR}/build/flight_app")
   execute_process(COMMAND ${step} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(rc)

@@ -23,7 +23,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 get_filename_component(attsim_root ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
-add_subdirectory(${attsim_root}/firmware firmware)
+add_subdirectory(${attsim_root}/firmware firmware EXCLUDE_FROM_ALL)  # only what the image links is built
 add_subdirectory(${attsim_root}/toolchains/baremetal baremetal)
 target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sections)
 
