@@ -42,8 +42,16 @@ void add_verb(CLI::App& app, const char* name, const std::string& help, void (*r
 }
 
 /// `--no-plot`, which clears `plot`.
-void add_no_plot(CLI::App& sub, bool& plot, const char* help) {
+void add_no_plot(CLI::App& sub, bool& plot, const std::string& help) {
   sub.add_flag("--no-plot", [&plot](std::int64_t) { plot = false; }, help);
+}
+
+/// What the verbs run against the reference share: its tolerance, the output directory of <verb>.csv and
+/// <verb>.png, and --no-plot.
+template <class Options> void add_reference_outputs(CLI::App& sub, Options& o, const std::string& verb) {
+  sub.add_option("--reference-tolerance", o.reference_tolerance, "Reference per-step tolerance")->capture_default_str();
+  sub.add_option("--out-dir", o.out_dir, "Directory for " + verb + ".csv and " + verb + ".png")->capture_default_str();
+  add_no_plot(sub, o.plot, "Do not draw " + verb + ".png");
 }
 
 void add_verbs(CLI::App& app) {
@@ -63,10 +71,9 @@ void add_verbs(CLI::App& app) {
                            run_compare, [](CLI::App& sub, CompareOptions& o) {
     sub.add_option("scenario", o.scenario, kScenarioHelp);
     sub.add_flag("--json", o.json, "Print one JSON object instead of the table");
-    sub.add_option("--tolerance", o.tolerance, "Pass limit on the double run's max attitude error [rad]")->capture_default_str();
-    sub.add_option("--reference-tolerance", o.reference_tolerance, "Reference per-step tolerance")->capture_default_str();
-    sub.add_option("--out-dir", o.out_dir, "Directory for compare.csv and compare.png")->capture_default_str();
-    add_no_plot(sub, o.plot, "Do not draw compare.png");
+    sub.add_option("--tolerance", o.tolerance, "Pass limit on the double run's max attitude error [rad]")
+        ->capture_default_str();
+    add_reference_outputs(sub, o, "compare");
   });
   add_verb<ConvergeOptions>(app, "converge", "Observed order of the firmware RK4 over halvings of the step",
                             run_converge, [](CLI::App& sub, ConvergeOptions& o) {
@@ -75,9 +82,7 @@ void add_verbs(CLI::App& app) {
     sub.add_flag("--json", o.json, "Print one JSON object instead of the table");
     sub.add_option("--scalar", o.scalar, "Firmware scalar (default: the scenario's run.scalar)")
         ->check(CLI::IsMember({"double", "float"}));
-    sub.add_option("--reference-tolerance", o.reference_tolerance, "Reference per-step tolerance")->capture_default_str();
-    sub.add_option("--out-dir", o.out_dir, "Directory for converge.csv and converge.png")->capture_default_str();
-    add_no_plot(sub, o.plot, "Do not draw converge.png");
+    add_reference_outputs(sub, o, "converge");
   });
   add_verb<SettleOptions>(app, "settle", "Propagate until the satellite has settled (or the scenario's duration)",
                           run_settle, [](CLI::App& sub, SettleOptions& o) {
@@ -130,7 +135,8 @@ void add_verbs(CLI::App& app) {
                               ? "MPI: built with MPI; under mpirun or srun each rank takes its share of the runs."
                               : "MPI: not available (built without MPI): threads on one machine only.";
   add_verb<CampaignOptions>(app, "campaign",
-                            "Run a Monte Carlo campaign over dispersions of a base scenario (docs/campaigns.md). " + mpi,
+                            "Run a Monte Carlo campaign over dispersions of a base scenario "
+                            "(docs/campaigns.md). " + mpi,
                             run_campaign, [](CLI::App& sub, CampaignOptions& o) {
     sub.add_option("campaign", o.file, "Campaign file (TOML)")->required();
     sub.add_option("-o,--output", o.output, "Output directory (default out/campaign); with --rerun, the run's CSV");
