@@ -118,6 +118,42 @@ TEST(IgrfField, RateIsTheTimeDerivativeOfTheOrbitalComponents) {
   DOUBLES_EQUAL(0.0, worst, 1e-7);
 }
 
+TEST(IgrfField, ARepeatedCallGivesAFreshPolicysValueAndSeesChangedCoefficients) {
+  attsim::test::Random rng(20);
+  for (int k = 0; k < 20; ++k) {
+    const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
+    IgrfFieldParams<double> p;
+    p.raan = rng.uniform(0.0, 6.0);
+    p.epoch = rng.uniform(1990.0, 2030.0);
+    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    IgrfField<double, 13> f, fresh;
+    f.set(p, orbit);
+    fresh.set(p, orbit);
+    const double w0 = orbit.rate(), t = rng.uniform(0.0, 1e4), u = w0 * t;
+    const Vec3<double> first = f.orbital(u, t);
+    CHECK(f.orbital(u, t) == first);
+    IgrfField<double, 13> other = fresh;  // each value below from a policy that never saw (u, t)
+    CHECK(other.orbital(u, t) == first);
+    // The rate after a call that formed none, and the field again after it.
+    Vec3<double> B, dB, B_fresh, dB_fresh;
+    f.orbital_and_rate(u, t, w0, B, dB);
+    other = fresh;
+    other.orbital_and_rate(u, t, w0, B_fresh, dB_fresh);
+    CHECK(B == B_fresh && dB == dB_fresh && dB.norm() > 0.0);
+    CHECK(f.orbital(u, t) == first);
+    // Another time is another value; a coefficient changed through model() is seen at the same (u, t).
+    CHECK(!(f.orbital(u, t + 1.0) == first));
+    f.orbital(u, t);
+    f.model().set_coefficient(1, 0, 0.0, 0.0);
+    other = fresh;
+    other.model().set_coefficient(1, 0, 0.0, 0.0);
+    const Vec3<double> changed = f.orbital(u, t);
+    CHECK(changed == other.orbital(u, t) && (changed - first).norm() > 0.5 * first.norm());
+    f.set(p, orbit);  // set() forms the coefficients again
+    CHECK(f.orbital(u, t) == first);
+  }
+}
+
 TEST(IgrfField, EarthRotationAngleAtJ2000AndOneDayLater) {
   DOUBLES_EQUAL(2.0 * M_PI * 0.7790572732640, attsim::earth_rotation_angle<double>(0, 0.0), 1e-15);
   // One UT1 day later the Earth has turned 1.00273781191135448 turns.

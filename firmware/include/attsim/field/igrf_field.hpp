@@ -19,9 +19,14 @@
 // ≈ ε |B| / h: the field's harmonics of degree n turn at about n·ω0 along the orbit, so with h = 1/256 s
 // (double) both are about 1e-10 of ω0 |B| (measured against the reference's fourth-order difference in
 // long double: at most 1.2e-10 over 200 random orbits and epochs), and with h = 4 s (float) about 1e-4.
+//
+// The policy keeps its last result with the (u, t) it was formed at: RK4's stages 2 and 3 share their
+// time, so the second of them costs no evaluation; the value returned is the same, bit for bit, as a
+// fresh one. The memo makes a const call write to the policy: one Simulator is stepped by one thread.
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "attsim/core/finite.hpp"
@@ -74,17 +79,25 @@ template <typename T, int N = 13> class IgrfField {
     const T du = orbit.rate() * rate_step, dl = earth_rotation_rate<T> * rate_step;
     cos_du_ = std::cos(du), sin_du_ = std::sin(du);
     cos_dl_ = std::cos(dl), sin_dl_ = std::sin(dl);
+    memo_ = Memo{};
   }
 
   /// B_O [T] at argument of latitude u [rad] and time t [s].
   Vec3<T> orbital(T u, T t) const noexcept {
+    if (u == memo_.u && t == memo_.t) return memo_.B_O;
     const T v = DipoleField<T>::reduce_angle(u), l = earth_angle(t);
-    return at(std::cos(v), std::sin(v), std::cos(l), std::sin(l));
+    memo_ = Memo{u, t, at(std::cos(v), std::sin(v), std::cos(l), std::sin(l)), Vec3<T>::Zero(), false};
+    return memo_.B_O;
   }
 
   /// B_O [T] and dB_O/dt [T/s] at u [rad] and t [s] (ω0 [rad/s] was taken at set-up; the argument is the
   /// dipole's signature).
   void orbital_and_rate(T u, T t, T /*omega0*/, Vec3<T>& B_O, Vec3<T>& dB_O_dt) const noexcept {
+    if (u == memo_.u && t == memo_.t && memo_.has_rate) {
+      B_O = memo_.B_O;
+      dB_O_dt = memo_.dB_O_dt;
+      return;
+    }
     const T v = DipoleField<T>::reduce_angle(u), l = earth_angle(t);
     const T cu = std::cos(v), su = std::sin(v), cl = std::cos(l), sl = std::sin(l);
     B_O = at(cu, su, cl, sl);
@@ -93,6 +106,7 @@ template <typename T, int N = 13> class IgrfField {
     const Vec3<T> behind = at(cu * cos_du_ + su * sin_du_, su * cos_du_ - cu * sin_du_,
                               cl * cos_dl_ + sl * sin_dl_, sl * cos_dl_ - cl * sin_dl_);
     dB_O_dt = (ahead - behind) * (T(0.5) / rate_step);
+    memo_ = Memo{u, t, B_O, dB_O_dt, true};
   }
 
   /// λ = θ − Ω [rad] at t [s], reduced to [−π, π].
@@ -108,7 +122,10 @@ template <typename T, int N = 13> class IgrfField {
   static constexpr bool constant_in_orbit_frame() noexcept { return false; }
 
   /// The spherical-harmonic model (e.g. to replace coefficients after set-up: set_coefficient).
-  Igrf<T, N>& model() noexcept { return model_; }
+  Igrf<T, N>& model() noexcept {
+    memo_ = Memo{};  // the caller may change the coefficients
+    return model_;
+  }
   const Igrf<T, N>& model() const noexcept { return model_; }
 
  private:
@@ -130,6 +147,15 @@ template <typename T, int N = 13> class IgrfField {
                    cu * Bn1 + cos_i_ * su * Bn2 + sin_i_ * su * Bn3);  // Ẑ_N · B_N
   }
 
+  /// The last result and where it was formed (NaN: none yet, as NaN equals nothing).
+  struct Memo {
+    T u = std::numeric_limits<T>::quiet_NaN();  //!< [rad] argument of latitude
+    T t = std::numeric_limits<T>::quiet_NaN();  //!< [s] time
+    Vec3<T> B_O = Vec3<T>::Zero();              //!< [T] the field in orbital axes
+    Vec3<T> dB_O_dt = Vec3<T>::Zero();          //!< [T/s] its rate (when has_rate)
+    bool has_rate = false;                      //!< dB_O_dt was formed
+  };
+
   Igrf<T, N> model_;       //!< the epoch's coefficients
   T radius_ = T(0);        //!< [m] R
   T a_over_r_ = T(0);      //!< [-] a / R (IGRF reference radius over the orbit's)
@@ -140,6 +166,7 @@ template <typename T, int N = 13> class IgrfField {
   T sin_du_ = T(0);        //!< [-] sin(ω0 h)
   T cos_dl_ = T(1);        //!< [-] cos(ω_E h)
   T sin_dl_ = T(0);        //!< [-] sin(ω_E h)
+  mutable Memo memo_;      //!< the last evaluation (the file comment)
 };
 
 }  // namespace attsim
