@@ -18,6 +18,7 @@ import argparse
 import json
 import os
 import platform
+import re
 import statistics
 import shutil
 import subprocess
@@ -169,11 +170,19 @@ def campaign_bench(host_build, bench_dir, runs):
     help_text = run([attsim, "campaign", "--help"]).stdout
     if mpirun and "built with MPI" in help_text:
         env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-        # Whole processes, the launcher's start-up included: enough runs (all of the example, full length
-        # with --threads 1 per rank) that the start-up is small against them.
+        # Whole processes, the launcher's start-up included, over 1000 runs (the example with its run count
+        # raised: the smallest campaign a design review asks for), --threads 1 per rank.
         # The launcher's own cost is measured too, as the same command over one run per rank, so the
-        # speed-up is also given net of it (what a campaign long enough to hide the start-up would see).
-        walls, startup, mpi_runs = {}, {}, 200
+        # speed-up is also given net of it.
+        walls, startup, mpi_runs = {}, {}, 1000
+        campaign_dir = tempfile.mkdtemp()
+        mpi_name = os.path.join(campaign_dir, "tumble_campaign_1000.toml")
+        with open(name) as f:
+            text = re.sub(r"(?m)^runs = \d+$", f"runs = {mpi_runs}", f.read(), count=1)
+        scenario = os.path.abspath(os.path.join(os.path.dirname(name), "one_orbit.toml"))
+        with open(mpi_name, "w") as f:
+            f.write(text.replace('scenario = "one_orbit.toml"', f'scenario = "{scenario}"', 1))
+        c["mpi_campaign"] = f"{name} with runs = {mpi_runs}"
 
         def median_wall(cmd):
             best = []
@@ -186,11 +195,12 @@ def campaign_bench(host_build, bench_dir, runs):
             return sorted(best)[1]
 
         for np_ in (1, 2):
-            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", name, "--runs", f"0:{mpi_runs}",
+            cmd = [mpirun, "--oversubscribe", "-np", str(np_), attsim, "campaign", mpi_name, "--runs", f"0:{mpi_runs}",
                    "--threads", "1", "-q", "--no-plot", "-o", "OUT"]
             c["commands"][f"mpi_np{np_}"] = " ".join(cmd)
             walls[np_] = median_wall(cmd)
             startup[np_] = median_wall(cmd[:8] + [f"0:{np_}"] + cmd[9:])
+        shutil.rmtree(campaign_dir)
         c["mpi_runs"] = mpi_runs
         for np_ in (1, 2):  # steps are not counted across processes: runs/s only
             c[f"mpi_np{np_}"] = {"wall_s": round(walls[np_], 4), "runs_per_s": mpi_runs / walls[np_],
