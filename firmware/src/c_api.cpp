@@ -19,7 +19,7 @@ namespace {
 // Calls f(sim, v) on an initialised simulator with the command v read from `in` (checked first).
 template <typename T, typename F> attsim_status command(typename Api<T>::Storage* storage, const T* in, F f) {
   attsim_status st;
-  Slot<T>* s = ready<T>(storage, st);
+  Slot<T>* s = slot_in<Slot<T>>(storage, kMagic<T>, st);
   if (s == nullptr) return st;
   if (in == nullptr) return ATTSIM_NULL_ARGUMENT;
   return to_c(f(s->sim, vec3<T>(in)));

@@ -25,12 +25,14 @@ template <typename T> using Sim = attsim::Simulator<T, attsim::ClosedLoopModels<
 template <typename T> using Sim = attsim::Simulator<T>;
 #endif
 
-// The header comes first: ready() reads it from the first bytes of the storage.
-template <typename T> struct Slot {
-  std::uint32_t magic;   //!< kMagic<T> once initialised
+// What a C API storage holds once initialised: a header, then the simulator. The header comes first:
+// slot_in() reads it from the first bytes of the storage.
+template <typename SimT> struct SlotOf {
+  std::uint32_t magic;   //!< the configuration's magic word once initialised
   std::uint32_t where;   //!< address_tag of the storage it was initialised in
-  Sim<T> sim;
+  SimT sim;
 };
+template <typename T> using Slot = SlotOf<Sim<T>>;
 
 // "ATSF" / "ATSD" in memory order on a little-endian target.
 template <typename T> constexpr std::uint32_t kMagic = std::is_same<T, float>::value ? 0x46535441u : 0x44535441u;
@@ -142,28 +144,39 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   return header[0] == magic && header[1] == address_tag(storage) ? ATTSIM_OK : ATTSIM_NOT_INITIALISED;
 }
 
-// The initialised simulator in storage, or null with `status` set.
-template <typename T, typename Storage> auto ready(Storage* storage, attsim_status& status) {
-  using SlotT = std::conditional_t<std::is_const<Storage>::value, const Slot<T>, Slot<T>>;
-  status = header_status(storage, kMagic<T>);
-  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
-  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
+// The SlotT in storage when a simulator was initialised there with `magic`, or null with `status` set
+// (a const storage gives a const slot).
+template <typename SlotT, typename Storage> auto slot_in(Storage* storage, std::uint32_t magic, attsim_status& status) {
+  using Out = std::conditional_t<std::is_const<Storage>::value, const SlotT, SlotT>;
+  status = header_status(storage, magic);
+  if (status != ATTSIM_OK) return static_cast<Out*>(nullptr);
+  return std::launder(reinterpret_cast<Out*>(&storage->opaque));
 }
 
-template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
+// n steps of the SlotT simulator in storage.
+template <typename SlotT, typename Storage> attsim_status step_slot(Storage* storage, std::uint32_t magic, std::uint32_t n) {
   attsim_status st;
-  Slot<T>* s = ready<T>(storage, st);
+  SlotT* s = slot_in<SlotT>(storage, magic, st);
   return s == nullptr ? st : to_c(s->sim.step(n));
 }
 
-// Calls f(sim) on an initialised simulator after checking the output pointer.
-template <typename T, typename Out, typename F>
-attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
+// Calls f(sim) on the initialised SlotT simulator in storage after checking the output pointer.
+template <typename SlotT, typename Storage, typename Out, typename F>
+attsim_status read_slot(const Storage* storage, std::uint32_t magic, const Out* out, F f) {
   attsim_status st;
-  const Slot<T>* s = ready<T>(storage, st);
+  const SlotT* s = slot_in<SlotT>(storage, magic, st);
   if (s == nullptr) return st;
   if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
   return f(s->sim);
+}
+
+// The standard set's storage (attsim_sim_f/_d).
+template <typename T> attsim_status step(typename Api<T>::Storage* storage, std::uint32_t n) {
+  return step_slot<Slot<T>>(storage, kMagic<T>, n);
+}
+template <typename T, typename Out, typename F>
+attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f) {
+  return read_slot<Slot<T>>(storage, kMagic<T>, out, f);
 }
 
 

@@ -13,11 +13,7 @@ using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the sha
 template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
 
 // The same header as the standard Slot (c_api.cpp), with magic words of its own.
-template <typename T> struct PassiveSlot {
-  std::uint32_t magic;  //!< kPassiveMagic<T> once initialised
-  std::uint32_t where;  //!< address_tag of the storage it was initialised in
-  PassiveSim<T> sim;
-};
+template <typename T> using PassiveSlot = SlotOf<PassiveSim<T>>;
 
 // "ATPF" / "ATPD" in memory order on a little-endian target.
 template <typename T>
@@ -98,27 +94,13 @@ attsim_status passive_init(typename Api<T>::PassiveStorage* storage, const typen
   return passive_build<T>(storage, *c, p);
 }
 
-// The initialised passive simulator in storage, or null with `status` set.
-template <typename T, typename Storage> auto passive_ready(Storage* storage, attsim_status& status) {
-  using SlotT = std::conditional_t<std::is_const<Storage>::value, const PassiveSlot<T>, PassiveSlot<T>>;
-  status = header_status(storage, kPassiveMagic<T>);
-  if (status != ATTSIM_OK) return static_cast<SlotT*>(nullptr);
-  return std::launder(reinterpret_cast<SlotT*>(&storage->opaque));
-}
-
 template <typename T> attsim_status passive_step(typename Api<T>::PassiveStorage* storage, std::uint32_t n) {
-  attsim_status st;
-  PassiveSlot<T>* s = passive_ready<T>(storage, st);
-  return s == nullptr ? st : to_c(s->sim.step(n));
+  return step_slot<PassiveSlot<T>>(storage, kPassiveMagic<T>, n);
 }
 
 template <typename T, typename Out, typename F>
 attsim_status passive_read(const typename Api<T>::PassiveStorage* storage, const Out* out, F f) {
-  attsim_status st;
-  const PassiveSlot<T>* s = passive_ready<T>(storage, st);
-  if (s == nullptr) return st;
-  if (out == nullptr) return ATTSIM_NULL_ARGUMENT;
-  return f(s->sim);
+  return read_slot<PassiveSlot<T>>(storage, kPassiveMagic<T>, out, f);
 }
 
 template <typename T> attsim_status passive_torques_out(const PassiveSim<T>& m, typename Api<T>::PassiveTorques& out) {
