@@ -48,7 +48,7 @@ add_custom_command(
   VERBATIM)
 add_custom_target(attsim_igrf_header DEPENDS ${igrf_header})
 
-add_library(attsim_firmware STATIC src/c_api.cpp src/c_api_passive.cpp src/igrf_c_api.cpp src/status.cpp
+add_library(attsim_firmware STATIC src/c_api.cpp src/c_api_passive.cpp src/igrf_c_api.cpp src/igrf_sim_c_api.cpp src/status.cpp
             src/status_passive.cpp ${igrf_header})
 add_library(attsim::firmware ALIAS attsim_firmware)
 add_dependencies(attsim_firmware attsim_igrf_header)

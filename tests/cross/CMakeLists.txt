@@ -232,6 +232,24 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
                      ARGS --config igrf13 --root attsim_igrf_field_${scalar_suffix} --state-part igrf13
                      COMMENT "${ATTSIM_CROSS_TARGET} ${scalar} IGRF-14")
 
+  # The standard simulator in IGRF-14 (attsim_igrf_sim_*): a program of its own, its own budget row
+  # (config "igrf13_sim": text with the tables, the simulator's state, the stack of attsim_igrf_sim_step_<s>),
+  # run once where the target can run.
+  set(igrf_sim attsim_igrf_sim_${scalar})
+  attsim_cross_program(${igrf_sim} SOURCES igrf_sim_check.c DEFINES GOLDEN_SCALAR_${SCALAR})
+  attsim_image_check(attsim_image_check_igrf13_sim_${scalar} PROGRAM ${igrf_sim} SCALAR ${scalar}
+                     PROBE attsim_size_probe_${scalar}
+                     JSON ${CMAKE_CURRENT_BINARY_DIR}/budgets_igrf13_sim_${scalar}.json
+                     BUDGETS ${ATTSIM_CROSS_IGRF_SIM_BUDGET_${scalar}}
+                     ARGS --config igrf13_sim --root attsim_igrf_sim_step_${scalar_suffix} --state-part igrf13_sim
+                     COMMENT "${ATTSIM_CROSS_TARGET} ${scalar}, simulator in IGRF-14")
+  attsim_cross_command(igrf_sim_run ${igrf_sim})
+  if(igrf_sim_run)
+    add_test(NAME cross_igrf_sim_${scalar} COMMAND ${igrf_sim_run})
+    set_tests_properties(cross_igrf_sim_${scalar} PROPERTIES PASS_REGULAR_EXPRESSION "igrf sim check \\([a-z]+\\): ok"
+                         TIMEOUT 300)
+  endif()
+
   # The golden and IGRF checks, each run twice (bit-identical output), where the target can run.
   attsim_cross_run(run ${program})
   if(NOT run)

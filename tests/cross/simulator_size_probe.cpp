@@ -26,13 +26,18 @@ attsim::StateVector<S> attsim_probe_state;                    //!< one state vec
 attsim::TickClock<S> attsim_probe_clock;                      //!< time keeping
 }
 
-// The IGRF configuration's state: the C API's model storage (attsim/attsim_igrf.h).
+// The IGRF configurations' state: the C API storage of the model and of the simulator (attsim/attsim_igrf.h).
 #include "attsim/attsim_igrf.h"
 
 template <typename T> struct IgrfStorage;
 template <> struct IgrfStorage<float> { using type = attsim_igrf_f; };
 template <> struct IgrfStorage<double> { using type = attsim_igrf_d; };
 
+template <typename T> struct IgrfSimStorage;
+template <> struct IgrfSimStorage<float> { using type = attsim_igrf_sim_f; };
+template <> struct IgrfSimStorage<double> { using type = attsim_igrf_sim_d; };
+
 extern "C" {
-IgrfStorage<S>::type attsim_probe_igrf13;  //!< IGRF-14 degree 13 in its C API storage
+IgrfStorage<S>::type attsim_probe_igrf13;         //!< IGRF-14 degree 13 in its C API storage
+IgrfSimStorage<S>::type attsim_probe_igrf13_sim;  //!< the simulator in IGRF-14 in its C API storage
 }

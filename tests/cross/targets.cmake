@@ -15,6 +15,8 @@
 #   ATTSIM_CROSS_IGRF_BUDGET_<s> "key=bytes;..." enforced on the IGRF configuration's program (attsim_igrf_<s>:
 #                               the IGRF-14 C API, degree 13; stack = attsim_igrf_field_<s>'s call graph)
 #   ATTSIM_CROSS_PASSIVE_BUDGET_<s>  "key=bytes;..." enforced on the passive-magnetic program (row "rods")
+#   ATTSIM_CROSS_IGRF_SIM_BUDGET_<s> "key=bytes;..." enforced on the simulator-in-IGRF program
+#                               (attsim_igrf_sim_<s>, row "igrf13_sim"; stack = attsim_igrf_sim_step_<s>'s)
 # Everywhere .data = .bss = 0 is enforced (no global mutable state in the firmware). The M4F goals are
 # the product's; a goal that is met is enforced as a budget, one that is not met is reported and held
 # by a regression guard (docs/integration.md lists both).
@@ -34,6 +36,8 @@ set(ATTSIM_CROSS_IGRF_BUDGET_float "data=0;bss=0")
 set(ATTSIM_CROSS_IGRF_BUDGET_double "data=0;bss=0")
 set(ATTSIM_CROSS_PASSIVE_BUDGET_float "data=0;bss=0")
 set(ATTSIM_CROSS_PASSIVE_BUDGET_double "data=0;bss=0")
+set(ATTSIM_CROSS_IGRF_SIM_BUDGET_float "data=0;bss=0")
+set(ATTSIM_CROSS_IGRF_SIM_BUDGET_double "data=0;bss=0")
 
 if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_SCALARS float)
@@ -56,6 +60,9 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12 KiB text, the state within
   # its C storage (attsim_passive_sim_f, 1088 B), 704 B stack.
   set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12288;data=0;bss=0;state=1088;stack=704")
+  # The standard simulator in IGRF-14 (its own row "igrf13_sim"): the tables and the simulator, the state
+  # within its C storage (attsim_igrf_sim_f, 1216 B), the step's stack with the field evaluation below it.
+  set(ATTSIM_CROSS_IGRF_SIM_BUDGET_float "text=32768;data=0;bss=0;state=1216;stack=768")
 elseif(ATTSIM_CROSS_TARGET STREQUAL "cortex-m7")
   set(ATTSIM_CROSS_SCALARS double)
   set(ATTSIM_CROSS_BAREMETAL ON)

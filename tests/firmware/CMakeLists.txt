@@ -61,6 +61,7 @@ set_source_files_properties(c_api/bdot_test.c ../support/bdot.c TARGET_DIRECTORY
 add_test(NAME firmware_c_api_bdot_test COMMAND firmware_c_api_bdot_test -v)
 attsim_add_test(firmware_c_api_storage_test c_api/storage_test.cpp)
 attsim_add_test(firmware_c_api_igrf_c_api_test c_api/igrf_c_api_test.cpp)
+attsim_add_test(firmware_c_api_igrf_sim_c_api_test c_api/igrf_sim_c_api_test.cpp)
 
 # The firmware headers refuse the flags that delete the finiteness guards and the compensated update
 # (core/fp_model.hpp): each test builds an object with the flag and passes only on the header's #error.

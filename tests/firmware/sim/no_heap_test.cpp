@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "attsim/attsim.h"
+#include "attsim/attsim_igrf.h"
 #include "attsim/sim/simulator.hpp"
 #include "default_satellite.hpp"
 
@@ -93,6 +94,27 @@ TEST(NoHeap, TheCApiAllocatesNothing) {
   const attsim_status b = attsim_init_d(&simd, &pd);
   const attsim_status c = attsim_step_f(&simf, 1000);
   const attsim_status d = attsim_step_d(&simd, 1000);
+  const std::uint64_t after = g_allocations;
+  LONGS_EQUAL(ATTSIM_OK, a);
+  LONGS_EQUAL(ATTSIM_OK, b);
+  LONGS_EQUAL(ATTSIM_OK, c);
+  LONGS_EQUAL(ATTSIM_OK, d);
+  LONGS_EQUAL(0, static_cast<long>(after - before));
+}
+
+TEST(NoHeap, TheIgrfSimulatorCApiAllocatesNothing) {
+  static attsim_igrf_sim_f simf;
+  static attsim_igrf_sim_d simd;
+  attsim_igrf_sim_params_f pf;
+  attsim_igrf_sim_params_d pd;
+  const std::uint64_t before = g_allocations;
+  attsim_igrf_sim_params_default_f(&pf);
+  attsim_igrf_sim_params_default_d(&pd);
+  pf.standard.magnet_enabled = pd.standard.magnet_enabled = 1;
+  const attsim_status a = attsim_igrf_sim_init_f(&simf, &pf);
+  const attsim_status b = attsim_igrf_sim_init_d(&simd, &pd);
+  const attsim_status c = attsim_igrf_sim_step_f(&simf, 1000);
+  const attsim_status d = attsim_igrf_sim_step_d(&simd, 1000);
   const std::uint64_t after = g_allocations;
   LONGS_EQUAL(ATTSIM_OK, a);
   LONGS_EQUAL(ATTSIM_OK, b);
