@@ -35,6 +35,15 @@ Vec3<double> r3(double a, const Vec3<double>& v) {
   return Vec3<double>(std::cos(a) * v(0) + std::sin(a) * v(1), -std::sin(a) * v(0) + std::cos(a) * v(1), v(2));
 }
 
+/// A random node Ω [rad], epoch in [first_epoch, 2030] [yr] and Earth angle at it [rad], drawn in that order.
+IgrfFieldParams<double> random_placement(attsim::test::Random& rng, double first_epoch) {
+  IgrfFieldParams<double> p;
+  p.raan = rng.uniform(0.0, 6.0);
+  p.epoch = rng.uniform(first_epoch, 2030.0);
+  p.era_at_epoch = rng.uniform(0.0, 6.0);
+  return p;
+}
+
 }  // namespace
 
 TEST_GROUP(IgrfField){};
@@ -122,10 +131,7 @@ TEST(IgrfField, ARepeatedCallGivesAFreshPolicysValueAndSeesChangedCoefficients) 
   attsim::test::Random rng(20);
   for (int k = 0; k < 20; ++k) {
     const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
-    IgrfFieldParams<double> p;
-    p.raan = rng.uniform(0.0, 6.0);
-    p.epoch = rng.uniform(1990.0, 2030.0);
-    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    IgrfFieldParams<double> p = random_placement(rng, 1990.0);
     IgrfField<double, 13> f, fresh;
     f.set(p, orbit);
     fresh.set(p, orbit);
@@ -242,10 +248,7 @@ TEST(IgrfField, MaxDegreeTruncatesToTheLowerDegreeModel) {
   attsim::test::Random rng(18);
   for (int k = 0; k < 50; ++k) {
     const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
-    IgrfFieldParams<double> p;
-    p.raan = rng.uniform(0.0, 6.0);
-    p.epoch = rng.uniform(1950.0, 2030.0);
-    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    IgrfFieldParams<double> p = random_placement(rng, 1950.0);
     IgrfField<double, 4> low;
     low.set(p, orbit);
     p.max_degree = 4;
@@ -262,10 +265,7 @@ TEST(IgrfField, FloatFollowsDoubleToItsPrecision) {
   double worst_B = 0.0, worst_rate = 0.0;
   for (int k = 0; k < 100; ++k) {
     const auto orbit = orbit_of(rng.uniform(6.7e6, 7.5e6), rng.uniform(0.0, M_PI));
-    IgrfFieldParams<double> p;
-    p.raan = rng.uniform(0.0, 6.0);
-    p.epoch = rng.uniform(1990.0, 2030.0);
-    p.era_at_epoch = rng.uniform(0.0, 6.0);
+    IgrfFieldParams<double> p = random_placement(rng, 1990.0);
     attsim::CircularOrbit<float> orbit_f;
     orbit_f.radius = float(orbit.radius);
     orbit_f.inclination = float(orbit.inclination);

@@ -61,6 +61,24 @@ template <typename T> std::uint64_t allocations_in_init_and_1000_steps() {
   CHECK(tt.total.norm() > T(0));
   return after - before;
 }
+
+/// Allocations made by params_default, init and 1000 steps of a C API configuration (set: the changes to
+/// the defaults).
+template <typename Storage, typename Params, typename Default, typename Init, typename Step, typename Set>
+std::uint64_t c_api_allocations(Default params_default, Init init, Step step, Set set) {
+  static Storage sim;
+  Params p;
+  const std::uint64_t before = g_allocations;
+  const attsim_status d = params_default(&p);
+  set(p);
+  const attsim_status a = init(&sim, &p);
+  const attsim_status b = step(&sim, 1000u);
+  const std::uint64_t after = g_allocations;
+  LONGS_EQUAL(ATTSIM_OK, d);
+  LONGS_EQUAL(ATTSIM_OK, a);
+  LONGS_EQUAL(ATTSIM_OK, b);
+  return after - before;
+}
 }  // namespace
 
 TEST_GROUP(NoHeap){};
@@ -81,44 +99,20 @@ TEST(NoHeap, FloatInitAndThousandStepsAllocateNothing) {
 }
 
 TEST(NoHeap, TheCApiAllocatesNothing) {
-  static attsim_sim_f simf;
-  static attsim_sim_d simd;
-  attsim_params_f pf;
-  attsim_params_d pd;
-  const std::uint64_t before = g_allocations;
-  attsim_params_default_f(&pf);
-  attsim_params_default_d(&pd);
-  pf.magnet_enabled = 1;
-  pf.magnet_dipole[2] = 0.3f;
-  const attsim_status a = attsim_init_f(&simf, &pf);
-  const attsim_status b = attsim_init_d(&simd, &pd);
-  const attsim_status c = attsim_step_f(&simf, 1000);
-  const attsim_status d = attsim_step_d(&simd, 1000);
-  const std::uint64_t after = g_allocations;
-  LONGS_EQUAL(ATTSIM_OK, a);
-  LONGS_EQUAL(ATTSIM_OK, b);
-  LONGS_EQUAL(ATTSIM_OK, c);
-  LONGS_EQUAL(ATTSIM_OK, d);
-  LONGS_EQUAL(0, static_cast<long>(after - before));
+  const auto magnet_on = [](attsim_params_f& p) {
+    p.magnet_enabled = 1;
+    p.magnet_dipole[2] = 0.3f;
+  };
+  LONGS_EQUAL(0, static_cast<long>(c_api_allocations<attsim_sim_f, attsim_params_f>(
+                     attsim_params_default_f, attsim_init_f, attsim_step_f, magnet_on)));
+  LONGS_EQUAL(0, static_cast<long>(c_api_allocations<attsim_sim_d, attsim_params_d>(
+                     attsim_params_default_d, attsim_init_d, attsim_step_d, [](attsim_params_d&) {})));
 }
 
 TEST(NoHeap, TheIgrfSimulatorCApiAllocatesNothing) {
-  static attsim_igrf_sim_f simf;
-  static attsim_igrf_sim_d simd;
-  attsim_igrf_sim_params_f pf;
-  attsim_igrf_sim_params_d pd;
-  const std::uint64_t before = g_allocations;
-  attsim_igrf_sim_params_default_f(&pf);
-  attsim_igrf_sim_params_default_d(&pd);
-  pf.standard.magnet_enabled = pd.standard.magnet_enabled = 1;
-  const attsim_status a = attsim_igrf_sim_init_f(&simf, &pf);
-  const attsim_status b = attsim_igrf_sim_init_d(&simd, &pd);
-  const attsim_status c = attsim_igrf_sim_step_f(&simf, 1000);
-  const attsim_status d = attsim_igrf_sim_step_d(&simd, 1000);
-  const std::uint64_t after = g_allocations;
-  LONGS_EQUAL(ATTSIM_OK, a);
-  LONGS_EQUAL(ATTSIM_OK, b);
-  LONGS_EQUAL(ATTSIM_OK, c);
-  LONGS_EQUAL(ATTSIM_OK, d);
-  LONGS_EQUAL(0, static_cast<long>(after - before));
+  const auto magnet_on = [](auto& p) { p.standard.magnet_enabled = 1; };
+  LONGS_EQUAL(0, static_cast<long>(c_api_allocations<attsim_igrf_sim_f, attsim_igrf_sim_params_f>(
+                     attsim_igrf_sim_params_default_f, attsim_igrf_sim_init_f, attsim_igrf_sim_step_f, magnet_on)));
+  LONGS_EQUAL(0, static_cast<long>(c_api_allocations<attsim_igrf_sim_d, attsim_igrf_sim_params_d>(
+                     attsim_igrf_sim_params_default_d, attsim_igrf_sim_init_d, attsim_igrf_sim_step_d, magnet_on)));
 }
