@@ -6,6 +6,7 @@
 #include "attsim/core/constants.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "scenario/scenario_simulator.hpp"
+#include "scenario/step_span.hpp"
 #include "status_message.hpp"
 
 namespace attsim::campaign {
@@ -77,17 +78,14 @@ RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const std
     tracker.add(r.t_s, host::settle_angle_rad(criterion, r.C_OB, r.B_B), r.rate_BO_rad_s);
     energy.add(r.energy_defined, r.energy_J);
     if (k == reports || (settle.stop_when_settled && tracker.settled_for_window())) break;
-    if (stop && stop->load(std::memory_order_relaxed)) {
+    const host::SpanResult span =
+        host::step_span(sim, per, [stop] { return stop != nullptr && stop->load(std::memory_order_relaxed); });
+    out.steps += span.steps;
+    if (span.stopped) {
       out.status = RunStatus::interrupted;
       return out;
     }
-    for (std::uint64_t left = per; left > 0;) {
-      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerCall ? left : kStepsPerCall);
-      const Status st = sim.step(n);
-      if (st != Status::ok) return firmware_failure(out, st, double(sim.time()));
-      left -= n;
-      out.steps += n;
-    }
+    if (span.status != Status::ok) return firmware_failure(out, span.status, double(sim.time()));
   }
   out.settle = tracker.metrics();
   out.energy_drift = energy.drift();

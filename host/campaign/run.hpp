@@ -5,7 +5,8 @@
 // between the criterion's body axis and its target and |omega_BO_B| (host/analysis/settling.hpp), and
 // the Jacobi integral E is sampled where it is defined. With stop_when_settled the run ends at the
 // first report that completes a settle window (its final values are then those of that report).
-// A stop request (SIGINT/SIGTERM, cli/interrupt.hpp) is polled between reports: the run then ends as interrupted.
+// A stop request (SIGINT/SIGTERM, cli/interrupt.hpp) is polled between step calls: the run then ends as
+// interrupted.
 #pragma once
 
 #include <atomic>
@@ -59,14 +60,12 @@ class EnergyDrift {
 /// `out` marked as a firmware error with status s at time t_s.
 RunOutcome& firmware_failure(RunOutcome& out, Status s, double t_s);
 
-/// Steps per Simulator::step call (the firmware's limit per call is larger).
-inline constexpr std::uint64_t kStepsPerCall = 1u << 16;
-
 /// Sees the simulator's report at every report of a run, time 0 included.
 using ReportObserver = std::function<void(const host::RunReport& r)>;
 
 /// Runs the scenario in its scalar on its simulator (scenario/scenario_simulator.hpp, compiled in run.cpp
-/// only); `stop` (may be null) is polled between reports; `observe` (may be empty) sees every report.
+/// only); `stop` (may be null) is polled between step calls (scenario/step_span.hpp); `observe` (may be
+/// empty) sees every report.
 RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
                         const ReportObserver& observe = {});
 

@@ -4,6 +4,7 @@
 #include "attsim/sim/simulator.hpp"
 #include "cli/interrupt.hpp"
 #include "scenario/scenario_simulator.hpp"
+#include "scenario/step_span.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -19,20 +20,12 @@ FirmwareRunStatus run_with(const host::Scenario& s, const ReportSink& sink, cons
   const std::uint64_t reports = total / per;
   if (!sink(0, host::report_of(sim))) return r;
   for (std::uint64_t k = 1; k <= reports; ++k) {
-    std::uint64_t left = per;
-    while (left > 0) {
-      if (interrupt_signal() != 0) {
-        r.report = k;
-        r.interrupted = true;
-        return r;
-      }
-      const std::uint32_t n = static_cast<std::uint32_t>(left < kStepsPerInterruptPoll ? left : kStepsPerInterruptPoll);
-      r.status = sim.step(n);
-      if (r.status != Status::ok) {
-        r.report = k;
-        return r;
-      }
-      left -= n;
+    const host::SpanResult span = host::step_span(sim, per, [] { return interrupt_signal() != 0; });
+    if (span.stopped || span.status != Status::ok) {
+      r.report = k;
+      r.interrupted = span.stopped;
+      r.status = span.status;
+      return r;
     }
     const bool more = sink(k, host::report_of(sim));
     if (progress) progress(k * per, total);

@@ -18,9 +18,6 @@
 
 namespace attsim::cli {
 
-/// Steps per call to Simulator::step between two polls of interrupt_signal() (well under a second).
-inline constexpr std::uint32_t kStepsPerInterruptPoll = 1u << 16;
-
 /// Outcome of a firmware run.
 struct FirmwareRunStatus {
   Status status = Status::ok;  //!< ok, or the firmware's error
