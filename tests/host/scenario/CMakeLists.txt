@@ -3,3 +3,4 @@ attsim_add_test(host_scenario_loader_test scenario_loader_test.cpp LIBS attsim_h
 target_compile_definitions(host_scenario_loader_test PRIVATE
   ATTSIM_BAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
 attsim_add_test(host_scenario_text_file_test text_file_test.cpp LIBS attsim_host_scenario)
+attsim_add_test(host_scenario_step_span_test step_span_test.cpp LIBS attsim_host_scenario)
