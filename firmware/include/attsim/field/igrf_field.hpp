@@ -21,8 +21,9 @@
 // long double: at most 1.2e-10 over 200 random orbits and epochs), and with h = 4 s (float) about 1e-4.
 //
 // The policy keeps its last result with the (u, t) it was formed at: RK4's stages 2 and 3 share their
-// time, so the second of them costs no evaluation; the value returned is the same, bit for bit, as a
-// fresh one. The memo makes a const call write to the policy: one Simulator is stepped by one thread.
+// time, and a step's last stage is usually the next step's first, so those calls cost no evaluation; the
+// value returned is the same, bit for bit, as a fresh one. The memo makes a const call write to the
+// policy: a Simulator in this field, its const read-outs included, is used by one thread at a time.
 #pragma once
 
 #include <cmath>
