@@ -29,6 +29,8 @@ def main(csv_path, png_path):
     with open(os.path.join(os.path.dirname(os.path.abspath(csv_path)), "manifest.json")) as f:
         manifest = json.load(f)
     duration = float(manifest["duration_s"])
+    # Settle times in days when the runs are longer than two days, else in seconds.
+    scale, unit = (86400.0, "days") if duration > 2 * 86400.0 else (1.0, "s")
     ok = [r for r in rows if r["status"] == "ok"]
     dispersions = manifest.get("dispersions", [])
     ncols = 3
@@ -40,18 +42,19 @@ def main(csv_path, png_path):
 
     ax = axes[0][0]
     if ok and "settled" in ok[0] and "settle_time_s" in ok[0]:
-        times = sorted(number(r["settle_time_s"]) for r in ok if r["settled"] == "1")
+        times = sorted(number(r["settle_time_s"]) / scale for r in ok if r["settled"] == "1")
         censored = sum(1 for r in ok if r["settled"] != "1")
         n = len(ok)
-        xs = [0.0] + [t for t in times for _ in (0, 1)] + [duration]
+        xs = [0.0] + [t for t in times for _ in (0, 1)] + [duration / scale]
         ys = [0.0] + [y for i in range(len(times)) for y in (i / n, (i + 1) / n)] + [len(times) / n]
         ax.plot(xs, ys, drawstyle="default")
         if censored:
-            ax.plot([duration], [len(times) / n], "r>", label=f"{censored} never settled (censored at {duration:g} s)")
+            ax.plot([duration / scale], [len(times) / n], "r>",
+                    label=f"{censored} never settled (censored at {duration / scale:g} {unit})")
             ax.legend(loc="lower right")
-        ax.set_xlim(0, duration * 1.02)
+        ax.set_xlim(0, duration / scale * 1.02)
         ax.set_ylim(0, 1.02)
-    ax.set_xlabel("settle time [s]")
+    ax.set_xlabel(f"settle time [{unit}]")
     ax.set_ylabel("fraction of runs settled by then")
     ax.set_title("ECDF of settle time")
     ax.grid(True, alpha=0.3)
@@ -85,21 +88,21 @@ def main(csv_path, png_path):
         if metric:
             x = [number(r[d["column"]]) for r in ok]
             if metric == "settle_time_s":
-                done = [(xi, number(r[metric])) for xi, r in zip(x, ok) if r["settled"] == "1"]
+                done = [(xi, number(r[metric]) / scale) for xi, r in zip(x, ok) if r["settled"] == "1"]
                 never = [xi for xi, r in zip(x, ok) if r["settled"] != "1"]
                 ax.plot([a for a, _ in done], [b for _, b in done], ".", label="settled")
                 if never:
-                    ax.plot(never, [duration] * len(never), "rx", label="never settled (at the duration)")
+                    ax.plot(never, [duration / scale] * len(never), "rx", label="never settled (at the duration)")
                 ax.legend(fontsize="small")
             else:
                 ax.plot(x, [number(r[metric]) for r in ok], ".")
         ax.set_xlabel(d["column"])
-        ax.set_ylabel(metric or "")
+        ax.set_ylabel(f"settle time [{unit}]" if metric == "settle_time_s" else (metric or ""))
         ax.set_title(f"{metric} against {d['key']}")
         ax.grid(True, alpha=0.3)
     for j in range(nscatter, (nrows - 1) * ncols):
         axes[1 + j // ncols][j % ncols].axis("off")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))  # room for the title
     save_png(fig, png_path)
 
 
