@@ -179,6 +179,23 @@ function(attsim_cross_command out program)
   set(${out} "${run}" PARENT_SCOPE)
 endfunction()
 
+# attsim_cross_test_once(<test> PROGRAM <p> EXPECT <regex> [TIMEOUT <s>]): runs p once where the target can
+# run; the test passes on the line p prints when all its checks held.
+function(attsim_cross_test_once name)
+  cmake_parse_arguments(ARG "" "PROGRAM;EXPECT;TIMEOUT" "" ${ARGN})
+  if(NOT ARG_EXPECT)
+    message(FATAL_ERROR "attsim_cross_test_once(${name}): EXPECT <regex> is required")
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  attsim_cross_command(run ${ARG_PROGRAM})
+  if(run)
+    add_test(NAME ${name} COMMAND ${run})
+    set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARG_EXPECT}" TIMEOUT ${ARG_TIMEOUT})
+  endif()
+endfunction()
+
 foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
   string(TOUPPER ${scalar} SCALAR)
   string(SUBSTRING ${scalar} 0 1 scalar_suffix)
@@ -216,11 +233,7 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
                      BUDGETS ${ATTSIM_CROSS_PASSIVE_BUDGET_${scalar}}
                      ARGS --config rods --root attsim_passive_step_${scalar_suffix}
                      COMMENT "${ATTSIM_CROSS_TARGET} ${scalar}, passive-magnetic set")
-  attsim_cross_command(passive_run ${passive})
-  if(passive_run)
-    add_test(NAME cross_passive_${scalar} COMMAND ${passive_run})
-    set_tests_properties(cross_passive_${scalar} PROPERTIES PASS_REGULAR_EXPRESSION "passive check: ok" TIMEOUT 300)
-  endif()
+  attsim_cross_test_once(cross_passive_${scalar} PROGRAM ${passive} EXPECT "passive check: ok")
 
   # The IGRF configuration (docs/field.md): the IGRF-14 C API in a program of its own, its own budget row.
   set(igrf_program attsim_igrf_${scalar})
@@ -243,12 +256,7 @@ foreach(scalar IN LISTS ATTSIM_CROSS_SCALARS)
                      BUDGETS ${ATTSIM_CROSS_IGRF_SIM_BUDGET_${scalar}}
                      ARGS --config igrf13_sim --root attsim_igrf_sim_step_${scalar_suffix} --state-part igrf13_sim
                      COMMENT "${ATTSIM_CROSS_TARGET} ${scalar}, simulator in IGRF-14")
-  attsim_cross_command(igrf_sim_run ${igrf_sim})
-  if(igrf_sim_run)
-    add_test(NAME cross_igrf_sim_${scalar} COMMAND ${igrf_sim_run})
-    set_tests_properties(cross_igrf_sim_${scalar} PROPERTIES PASS_REGULAR_EXPRESSION "igrf sim check \\([a-z]+\\): ok"
-                         TIMEOUT 300)
-  endif()
+  attsim_cross_test_once(cross_igrf_sim_${scalar} PROGRAM ${igrf_sim} EXPECT "igrf sim check \\([a-z]+\\): ok")
 
   # The golden and IGRF checks, each run twice (bit-identical output), where the target can run.
   attsim_cross_run(run ${program})
@@ -281,9 +289,5 @@ if(ATTSIM_CROSS_CLOSED_LOOP AND ATTSIM_CROSS_BAREMETAL)
                      TARGET_NAME ${ATTSIM_CROSS_TARGET}-closed-loop
                      CI_DIR ${PROJECT_BINARY_DIR}/firmware/CMakeFiles/attsim_firmware_closed_loop.dir
                      COMMENT "${ATTSIM_CROSS_TARGET} float, closed loop")
-  attsim_cross_command(closed_loop_run ${program})
-  if(closed_loop_run)
-    add_test(NAME cross_closed_loop_float COMMAND ${closed_loop_run})
-    set_tests_properties(cross_closed_loop_float PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "PASS")
-  endif()
+  attsim_cross_test_once(cross_closed_loop_float PROGRAM ${program} EXPECT "PASS" TIMEOUT 600)
 endif()
