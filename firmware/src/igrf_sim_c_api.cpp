@@ -112,7 +112,7 @@ extern "C" {
       return ATTSIM_OK;                                                                                  \
     });                                                                                                  \
   }                                                                                                      \
-  attsim_status attsim_igrf_sim_get_field_##S(const attsim_igrf_sim_##S* sim, T B_B[3]) {                \
+  attsim_status attsim_igrf_sim_get_field_body_##S(const attsim_igrf_sim_##S* sim, T B_B[3]) {                \
     return igrf_read<T>(sim, B_B, [&](const IgrfSim<T>& m) { return finite_out<T>(m.field_body(), B_B); }); \
   }
 

@@ -35,9 +35,9 @@ int main(void) {
   ok &= GOLDEN_S(attsim_igrf_sim_step)(&sim, 1u) == ATTSIM_NOT_INITIALISED; /* the refusal wrote nothing */
   p.epoch = R(2026.5);
   ok &= GOLDEN_S(attsim_igrf_sim_init)(&sim, &p) == ATTSIM_OK;
-  ok &= GOLDEN_S(attsim_igrf_sim_get_field)(&sim, B0) == ATTSIM_OK;
+  ok &= GOLDEN_S(attsim_igrf_sim_get_field_body)(&sim, B0) == ATTSIM_OK;
   ok &= GOLDEN_S(attsim_igrf_sim_step)(&sim, 600u) == ATTSIM_OK; /* one minute of 0.1 s steps */
-  ok &= GOLDEN_S(attsim_igrf_sim_get_field)(&sim, B1) == ATTSIM_OK;
+  ok &= GOLDEN_S(attsim_igrf_sim_get_field_body)(&sim, B1) == ATTSIM_OK;
   ok &= GOLDEN_S(attsim_igrf_sim_get_quaternion)(&sim, q) == ATTSIM_OK;
   ok &= GOLDEN_S(attsim_igrf_sim_get_time)(&sim, &t) == ATTSIM_OK;
   n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];

@@ -63,7 +63,7 @@ ATTSIM_DECLARE_IGRF_C_API(d, double, 210)
   attsim_status attsim_igrf_sim_get_rate_##S(const attsim_igrf_sim_##S* sim, T omega_BN_B[3]);        \
   attsim_status attsim_igrf_sim_get_time_##S(const attsim_igrf_sim_##S* sim, T* t);                   \
   /* B_B [T], the field in body axes at the current state: what an ideal magnetometer reads. */       \
-  attsim_status attsim_igrf_sim_get_field_##S(const attsim_igrf_sim_##S* sim, T B_B[3]);
+  attsim_status attsim_igrf_sim_get_field_body_##S(const attsim_igrf_sim_##S* sim, T B_B[3]);
 
 ATTSIM_DECLARE_IGRF_SIM_C_API(f, float, 152)
 ATTSIM_DECLARE_IGRF_SIM_C_API(d, double, 296)

@@ -70,12 +70,12 @@ TEST(IgrfSimCApi, StepsAreTheCppIgrfSimulatorsBitForBitInBothScalars) {
   expect_twin<double, attsim_igrf_sim_params_d>(simd, attsim_igrf_sim_params_default_d, attsim_igrf_sim_init_d,
                                                 attsim_igrf_sim_step_d, attsim_igrf_sim_get_quaternion_d,
                                                 attsim_igrf_sim_get_rate_d, attsim_igrf_sim_get_time_d,
-                                                attsim_igrf_sim_get_field_d);
+                                                attsim_igrf_sim_get_field_body_d);
   static attsim_igrf_sim_f simf;
   expect_twin<float, attsim_igrf_sim_params_f>(simf, attsim_igrf_sim_params_default_f, attsim_igrf_sim_init_f,
                                                attsim_igrf_sim_step_f, attsim_igrf_sim_get_quaternion_f,
                                                attsim_igrf_sim_get_rate_f, attsim_igrf_sim_get_time_f,
-                                               attsim_igrf_sim_get_field_f);
+                                               attsim_igrf_sim_get_field_body_f);
 }
 
 TEST(IgrfSimCApi, TheFieldIsNotTheDipoles) {
@@ -85,7 +85,7 @@ TEST(IgrfSimCApi, TheFieldIsNotTheDipoles) {
   inclined_with_magnet<attsim_igrf_sim_params_d, double>(p);
   LONGS_EQUAL(ATTSIM_OK, attsim_igrf_sim_init_d(&sim, &p));
   double B[3];
-  LONGS_EQUAL(ATTSIM_OK, attsim_igrf_sim_get_field_d(&sim, B));
+  LONGS_EQUAL(ATTSIM_OK, attsim_igrf_sim_get_field_body_d(&sim, B));
   attsim::SimulatorParams<double> d;
   d.orbit.inclination = 51.6 * M_PI / 180.0;
   attsim::Simulator<double> dipole;
