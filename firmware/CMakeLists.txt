@@ -79,6 +79,16 @@ if(NOT ATTSIM_FP_CONTRACT MATCHES "^(fast|off)$")
 endif()
 target_compile_options(attsim_firmware PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=${ATTSIM_FP_CONTRACT}>)
 
+# attsim_firmware_headers (not installed) — attsim::firmware's usage requirements without its archive, for
+# programs of this tree that run the C++ simulators and call no C function (the benchmark images): they
+# compile the status names (src/status*.cpp) themselves and skip the C API units.
+add_library(attsim_firmware_headers INTERFACE)
+add_dependencies(attsim_firmware_headers attsim_igrf_header)
+target_link_libraries(attsim_firmware_headers INTERFACE Eigen3::Eigen m)
+target_include_directories(attsim_firmware_headers INTERFACE
+  $<TARGET_PROPERTY:attsim_firmware,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_options(attsim_firmware_headers INTERFACE $<TARGET_PROPERTY:attsim_firmware,INTERFACE_COMPILE_OPTIONS>)
+
 # attsim::firmware_closed_loop — the same C API over ClosedLoopModels: the standard torques plus the
 # command inputs attsim_set_command_dipole_* / _torque_* (docs/integration.md, closing a loop). Link one
 # of the two libraries, not both (they define the same C functions).

@@ -3,9 +3,9 @@
 # A project of its own, configured with a bare-metal toolchain file (make bench does this):
 #   cmake -S host/bench/target -B build/bench-m4f --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_SCALAR=float
 #   cmake -S host/bench/target -B build/bench-m7  --toolchain toolchains/cortex-m7.cmake  -DATTSIM_BENCH_SCALAR=double
-# It builds the firmware exactly as the cross checks do (attsim::firmware, the project's warnings and
-# embedded flags) and links the project's bare-metal support (toolchains/baremetal: startup, linker
-# script, semihosting); the image is attsim_bench_image.elf.
+# It compiles the firmware's headers as the cross checks do (attsim::firmware's usage requirements, the
+# project's warnings and embedded flags) and links the project's bare-metal support (toolchains/baremetal:
+# startup, linker script, semihosting); the image is attsim_bench_image.elf.
 cmake_minimum_required(VERSION 3.20)
 project(attsim_bench_target VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -25,16 +25,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 get_filename_component(attsim_root ${CMAKE_CURRENT_SOURCE_DIR}/../../.. ABSOLUTE)
 add_subdirectory(${attsim_root}/firmware firmware EXCLUDE_FROM_ALL)  # only what the image links is built
 add_subdirectory(${attsim_root}/toolchains/baremetal baremetal)
-target_compile_options(attsim_firmware PRIVATE -ffunction-sections -fdata-sections)
 
-add_executable(attsim_bench_image bench_image.cpp)
+# The image runs the C++ simulators and calls no C function: it links the firmware's usage requirements
+# (attsim_firmware_headers) and compiles the one out-of-line part it uses, the status names, itself, so the
+# library's C API units (most of the firmware's build time) are not built here.
+add_executable(attsim_bench_image bench_image.cpp ${attsim_root}/firmware/src/status.cpp
+               ${attsim_root}/firmware/src/status_passive.cpp)
 set_target_properties(attsim_bench_image PROPERTIES LINKER_LANGUAGE C SUFFIX .elf)
 target_include_directories(attsim_bench_image PRIVATE ${attsim_root}/host/bench ${attsim_root}/host/src)
 target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_SCALAR=${ATTSIM_BENCH_SCALAR}
                            ${ATTSIM_FIRMWARE_DEFINITIONS})
 target_compile_options(attsim_bench_image PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}
                        -fno-threadsafe-statics -ffunction-sections -fdata-sections)
-target_link_libraries(attsim_bench_image PRIVATE attsim::firmware attsim::baremetal)
+target_link_libraries(attsim_bench_image PRIVATE attsim_firmware_headers attsim::baremetal)
 # The IGRF step case (all_inclined_igrf13) in an image of its own (see bench_image.cpp), e.g.
 #   cmake -S host/bench/target -B build/bench-m4f-igrf --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_IGRF_STEP=ON
 option(ATTSIM_BENCH_IGRF_STEP "Count an RK4 step in IGRF-14 of degree 13 (only that case's figures are meant)" OFF)
