@@ -5,14 +5,32 @@ pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 add_library(attsim_test_main OBJECT support/test_main.cpp)
 target_link_libraries(attsim_test_main PUBLIC PkgConfig::CPPUTEST)
 
-# attsim_add_test(<name> <source>... [LIBS <lib>...]): one CppUTest executable, one ctest entry.
+# The flags of every firmware suite (and of the precompiled header they share).
+function(attsim_test_flags target)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/host/src)
+  target_link_libraries(${target} PRIVATE attsim::firmware PkgConfig::CPPUTEST)
+  target_compile_definitions(${target} PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
+  target_compile_options(${target} PRIVATE ${ATTSIM_WARNINGS})
+endfunction()
+
+# The standard and Eigen headers that every firmware unit includes, precompiled once per build: parsing
+# them is about a sixth of a suite's compile time, and every build that runs the suites (host, asan, the
+# Linux cross targets) compiles some thirty of them. A suite reuses it only with exactly these flags, so
+# one that links more (LIBS) or adds flags of its own (NO_PCH) compiles without it; the library's own
+# units never use it, so a missing include still shows there and in lint.
+add_library(attsim_test_pch OBJECT support/pch_anchor.cpp)
+attsim_test_flags(attsim_test_pch)
+target_precompile_headers(attsim_test_pch PRIVATE <cmath> <cstdint> <cstring> <Eigen/Core> <Eigen/Geometry>)
+
+# attsim_add_test(<name> <source>... [LIBS <lib>...] [NO_PCH]): one CppUTest executable, one ctest entry.
 function(attsim_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PCH" "" "LIBS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:attsim_test_main>)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/host/src)
-  target_link_libraries(${name} PRIVATE attsim::firmware PkgConfig::CPPUTEST ${ARG_LIBS})
-  target_compile_definitions(${name} PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS})
-  target_compile_options(${name} PRIVATE ${ATTSIM_WARNINGS})
+  attsim_test_flags(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  if(NOT ARG_LIBS AND NOT ARG_NO_PCH)
+    target_precompile_headers(${name} REUSE_FROM attsim_test_pch)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
