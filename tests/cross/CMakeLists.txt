@@ -12,6 +12,10 @@ if(NOT ATTSIM_PYTHON3)
   find_program(ATTSIM_PYTHON3 python3 REQUIRED)
 endif()
 
+# The closed-loop library is built where something links it (the Linux targets' B-dot suite, the targets
+# that carry its row below); elsewhere here it would be one more compile of the C API that nothing uses.
+set_target_properties(attsim_firmware_closed_loop PROPERTIES EXCLUDE_FROM_ALL TRUE)
+
 if(NOT CMAKE_CROSSCOMPILING)
   foreach(s f d)
     add_library(attsim_golden_${s} STATIC golden_scenarios.c golden_run.c)

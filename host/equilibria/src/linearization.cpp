@@ -31,16 +31,21 @@ Matrix6d linearised_matrix(const OrbitalPotential& V, const Eigen::Matrix3d& C0,
   return A;
 }
 
-LinearAnalysis analyse_linearisation(const OrbitalPotential& V, const Eigen::Matrix3d& C0, const Eigen::Matrix3d& H,
-                                     bool hessian_singular) {
-  const Matrix6d A = linearised_matrix(V, C0, H);
+std::array<std::complex<double>, 6> sorted_eigenvalues(const Matrix6d& A) {
   Eigen::EigenSolver<Matrix6d> es(A, false);
-  LinearAnalysis out;
-  for (int i = 0; i < 6; ++i) out.eigenvalues[static_cast<std::size_t>(i)] = es.eigenvalues()(i);
-  std::sort(out.eigenvalues.begin(), out.eigenvalues.end(), [](const auto& a, const auto& b) {
+  std::array<std::complex<double>, 6> l;
+  for (int i = 0; i < 6; ++i) l[static_cast<std::size_t>(i)] = es.eigenvalues()(i);
+  std::sort(l.begin(), l.end(), [](const auto& a, const auto& b) {
     if (a.real() != b.real()) return a.real() > b.real();
     return a.imag() > b.imag();
   });
+  return l;
+}
+
+LinearAnalysis analyse_linearisation(const OrbitalPotential& V, const Eigen::Matrix3d& C0, const Eigen::Matrix3d& H,
+                                     bool hessian_singular) {
+  LinearAnalysis out;
+  out.eigenvalues = sorted_eigenvalues(linearised_matrix(V, C0, H));
   out.max_real_part = out.eigenvalues[0].real();
   for (const auto& l : out.eigenvalues) out.spectral_radius = std::max(out.spectral_radius, std::abs(l));
   if (hessian_singular)

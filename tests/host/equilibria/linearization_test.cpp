@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "attsim/equilibria/finder.hpp"
 #include "attsim/equilibria/linearization.hpp"
@@ -65,13 +64,6 @@ Matrix6d firmware_jacobian(const attsim::SimulatorParams<double>& p, const Matri
   return Jac;
 }
 
-std::vector<std::complex<double>> eigenvalues(const Matrix6d& A) {
-  Eigen::EigenSolver<Matrix6d> es(A, false);
-  std::vector<std::complex<double>> v(6);
-  for (int i = 0; i < 6; ++i) v[static_cast<std::size_t>(i)] = es.eigenvalues()(i);
-  return v;
-}
-
 // The imaginary parts of the eigenvalues, sorted ascending.
 std::vector<double> frequencies(const std::array<std::complex<double>, 6>& l) {
   std::vector<double> f;
@@ -106,7 +98,9 @@ TEST(Linearisation, EigenvaluesMatchAFiniteDifferenceJacobianOfTheFirmware) {
     CHECK((block(A, 3, 0) - block(J_fd, 3, 0)).norm() <= 1e-6 * stiffness);
     CHECK((block(A, 3, 3) - block(J_fd, 3, 3)).norm() <= 1e-6 * w0);
     CHECK(block(A, 3, 3).norm() > 0.1 * w0);
-    std::vector<std::complex<double>> fd = eigenvalues(J_fd);
+    // (Eigen's eigen-decomposition of the finite-difference matrix; the library's matrix A is not used.)
+    const auto fd_sorted = attsim::equilibria::sorted_eigenvalues(J_fd);
+    std::vector<std::complex<double>> fd(fd_sorted.begin(), fd_sorted.end());
     // Pair each eigenvalue of the linearisation with the nearest remaining finite-difference one.
     for (const std::complex<double>& l : e.linear.eigenvalues) {
       std::size_t best = 0;

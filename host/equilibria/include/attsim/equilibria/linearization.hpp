@@ -33,6 +33,9 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// The 6×6 matrix A of d(φ, ω_rel)/dt = A (φ, ω_rel) about C0 with Hessian H.
 Matrix6d linearised_matrix(const OrbitalPotential& V, const Eigen::Matrix3d& C0, const Eigen::Matrix3d& H);
 
+/// Eigenvalues of any 6×6 real matrix [its units], by descending real part then imaginary part.
+std::array<std::complex<double>, 6> sorted_eigenvalues(const Matrix6d& A);
+
 struct LinearAnalysis {
   std::array<std::complex<double>, 6> eigenvalues;  //!< [1/s] of A, by descending real part then imaginary
   double max_real_part = 0.0;                        //!< [1/s] growth rate of the fastest-growing mode
