@@ -17,9 +17,17 @@ endif()
 set_target_properties(attsim_firmware_closed_loop PROPERTIES EXCLUDE_FROM_ALL TRUE)
 
 if(NOT CMAKE_CROSSCOMPILING)
+  # The generator calls the standard C API only: that unit and the status names, compiled with the
+  # library's own flags, rather than the whole archive (its other C API units are most of this build).
+  set_target_properties(attsim_firmware PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  add_library(attsim_golden_firmware STATIC ${PROJECT_SOURCE_DIR}/firmware/src/c_api.cpp
+              ${PROJECT_SOURCE_DIR}/firmware/src/status.cpp ${PROJECT_SOURCE_DIR}/firmware/src/status_passive.cpp)
+  target_link_libraries(attsim_golden_firmware PUBLIC attsim_firmware_headers)
+  target_compile_definitions(attsim_golden_firmware PRIVATE $<TARGET_PROPERTY:attsim_firmware,COMPILE_DEFINITIONS>)
+  target_compile_options(attsim_golden_firmware PRIVATE $<TARGET_PROPERTY:attsim_firmware,COMPILE_OPTIONS>)
   foreach(s f d)
     add_library(attsim_golden_${s} STATIC golden_scenarios.c golden_run.c)
-    target_link_libraries(attsim_golden_${s} PUBLIC attsim::firmware)
+    target_link_libraries(attsim_golden_${s} PUBLIC attsim_golden_firmware)
     target_include_directories(attsim_golden_${s} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(attsim_golden_${s} PRIVATE ${golden_c_options})
     set_target_properties(attsim_golden_${s} PROPERTIES C_EXTENSIONS OFF)
