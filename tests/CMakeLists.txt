@@ -13,11 +13,12 @@ function(attsim_test_flags target)
   target_compile_options(${target} PRIVATE ${ATTSIM_WARNINGS})
 endfunction()
 
-# The standard and Eigen headers that every firmware unit includes, precompiled once per build: parsing
-# them is about a sixth of a suite's compile time, and every build that runs the suites (host, asan, the
-# Linux cross targets) compiles some thirty of them. A suite reuses it only with exactly these flags, so
-# one that links more (LIBS) or adds flags of its own (NO_PCH) compiles without it; the library's own
-# units never use it, so a missing include still shows there and in lint.
+# The standard and Eigen headers that every suite includes, precompiled once per build: parsing them is
+# about a sixth of a suite's compile time, and every build that runs the suites (host, asan, the Linux
+# cross targets) compiles thirty to sixty of them. A suite reuses it with the same options and
+# definitions (a definition of its own that the headers never see, such as a data path, does not matter;
+# a suite with C sources, or NO_PCH, compiles without it); the library's own units never use it, so a
+# missing include still shows there and in lint.
 add_library(attsim_test_pch OBJECT support/pch_anchor.cpp)
 attsim_test_flags(attsim_test_pch)
 target_precompile_headers(attsim_test_pch PRIVATE <cmath> <cstdint> <cstring> <Eigen/Core> <Eigen/Geometry>)
@@ -28,7 +29,9 @@ function(attsim_add_test name)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} $<TARGET_OBJECTS:attsim_test_main>)
   attsim_test_flags(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
-  if(NOT ARG_LIBS AND NOT ARG_NO_PCH)
+  set(c_sources ${ARG_UNPARSED_ARGUMENTS})
+  list(FILTER c_sources INCLUDE REGEX "\\.c$")
+  if(NOT ARG_NO_PCH AND NOT c_sources)  # the header is C++
     target_precompile_headers(${name} REUSE_FROM attsim_test_pch)
   endif()
   add_test(NAME ${name} COMMAND ${name})

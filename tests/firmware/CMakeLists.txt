@@ -29,7 +29,7 @@ foreach(t IN LISTS firmware_tests)
 endforeach()
 
 # IGRF: the suite reads the data file itself (firmware/data/igrf14coeffs.txt).
-attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp NO_PCH)  # a definition of its own
+attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
 target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
 target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
