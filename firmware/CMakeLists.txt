@@ -48,8 +48,12 @@ add_custom_command(
   VERBATIM)
 add_custom_target(attsim_igrf_header DEPENDS ${igrf_header})
 
-add_library(attsim_firmware STATIC src/c_api.cpp src/c_api_passive.cpp src/igrf_c_api.cpp src/igrf_sim_c_api.cpp src/status.cpp
-            src/status_passive.cpp ${igrf_header})
+# The status names: the one out-of-line part of the C++ headers (a program of this tree that links
+# attsim_firmware_headers below compiles them itself).
+set(ATTSIM_FIRMWARE_STATUS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/status.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/status_passive.cpp)
+set(ATTSIM_FIRMWARE_STATUS_SOURCES "${ATTSIM_FIRMWARE_STATUS_SOURCES}" PARENT_SCOPE)
+add_library(attsim_firmware STATIC src/c_api.cpp src/c_api_passive.cpp src/igrf_c_api.cpp src/igrf_sim_c_api.cpp
+            ${ATTSIM_FIRMWARE_STATUS_SOURCES} ${igrf_header})
 add_library(attsim::firmware ALIAS attsim_firmware)
 add_dependencies(attsim_firmware attsim_igrf_header)
 set_target_properties(attsim_firmware PROPERTIES EXPORT_NAME firmware OUTPUT_NAME attsim)
@@ -80,8 +84,8 @@ endif()
 target_compile_options(attsim_firmware PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=${ATTSIM_FP_CONTRACT}>)
 
 # attsim_firmware_headers (not installed) — attsim::firmware's usage requirements without its archive, for
-# programs of this tree that run the C++ simulators and call no C function (the benchmark images): they
-# compile the status names (src/status*.cpp) themselves and skip the C API units.
+# programs of this tree that call no C function or only the C API unit they compile themselves (the
+# benchmark images, the golden generator): with ATTSIM_FIRMWARE_STATUS_SOURCES they skip the other units.
 add_library(attsim_firmware_headers INTERFACE)
 add_dependencies(attsim_firmware_headers attsim_igrf_header)
 target_link_libraries(attsim_firmware_headers INTERFACE Eigen3::Eigen m)

@@ -5,7 +5,7 @@ pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 add_library(attsim_test_main OBJECT support/test_main.cpp)
 target_link_libraries(attsim_test_main PUBLIC PkgConfig::CPPUTEST)
 
-# The flags of every firmware suite (and of the precompiled header they share).
+# The flags of every suite (and of the precompiled header they share).
 function(attsim_test_flags target)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/host/src)
   target_link_libraries(${target} PRIVATE attsim::firmware PkgConfig::CPPUTEST)

@@ -21,7 +21,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   # library's own flags, rather than the whole archive (its other C API units are most of this build).
   set_target_properties(attsim_firmware PROPERTIES EXCLUDE_FROM_ALL TRUE)
   add_library(attsim_golden_firmware STATIC ${PROJECT_SOURCE_DIR}/firmware/src/c_api.cpp
-              ${PROJECT_SOURCE_DIR}/firmware/src/status.cpp ${PROJECT_SOURCE_DIR}/firmware/src/status_passive.cpp)
+              ${ATTSIM_FIRMWARE_STATUS_SOURCES})
   target_link_libraries(attsim_golden_firmware PUBLIC attsim_firmware_headers)
   target_compile_definitions(attsim_golden_firmware PRIVATE $<TARGET_PROPERTY:attsim_firmware,COMPILE_DEFINITIONS>)
   target_compile_options(attsim_golden_firmware PRIVATE $<TARGET_PROPERTY:attsim_firmware,COMPILE_OPTIONS>)

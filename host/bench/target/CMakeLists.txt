@@ -27,10 +27,9 @@ add_subdirectory(${attsim_root}/firmware firmware EXCLUDE_FROM_ALL)  # only what
 add_subdirectory(${attsim_root}/toolchains/baremetal baremetal)
 
 # The image runs the C++ simulators and calls no C function: it links the firmware's usage requirements
-# (attsim_firmware_headers) and compiles the one out-of-line part it uses, the status names, itself, so the
-# library's C API units (most of the firmware's build time) are not built here.
-add_executable(attsim_bench_image bench_image.cpp ${attsim_root}/firmware/src/status.cpp
-               ${attsim_root}/firmware/src/status_passive.cpp)
+# (attsim_firmware_headers) and compiles the status names itself, so the library's C API units (most of
+# the firmware's build time) are not built here.
+add_executable(attsim_bench_image bench_image.cpp ${ATTSIM_FIRMWARE_STATUS_SOURCES})
 set_target_properties(attsim_bench_image PROPERTIES LINKER_LANGUAGE C SUFFIX .elf)
 target_include_directories(attsim_bench_image PRIVATE ${attsim_root}/host/bench ${attsim_root}/host/src)
 target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_SCALAR=${ATTSIM_BENCH_SCALAR}
