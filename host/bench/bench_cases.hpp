@@ -72,9 +72,11 @@ constexpr const char* passive_mix_name(PassiveMix mix) noexcept {
 }
 
 /// Four rods of 1 mm diameter and 95 mm length (V = 7.46e-8 m³) with the first material of Gerhardt &
-/// Palo 2016, Table 2 (H_c 1.59 A/m, B_r 0.35 T, B_s 0.73 T): two along body x, two along body y.
-template <typename T> HysteresisRods<T> bench_rods() {
-  HysteresisRods<T> r;
+/// Palo 2016, Table 2 (H_c 1.59 A/m, B_r 0.35 T, B_s 0.73 T): two along body x, two along body y; in a
+/// set of Capacity rods (at least 4).
+template <typename T, int Capacity = 8> HysteresisRods<T, Capacity> bench_rods() {
+  static_assert(Capacity >= 4, "the bench flies four rods");
+  HysteresisRods<T, Capacity> r;
   r.enabled = true;
   r.count = 4;
   for (int i = 0; i < 4; ++i) {

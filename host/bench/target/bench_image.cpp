@@ -72,7 +72,11 @@ void report(unsigned first, const char* kind, const char* name, std::uint32_t re
 }
 
 attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
-attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar>> passive;  //!< the same for the passive cases
+#ifndef ATTSIM_BENCH_ROD_CAPACITY
+#define ATTSIM_BENCH_ROD_CAPACITY 8  // the C API's capacity (ATTSIM_ROD_CAPACITY)
+#endif
+/// The same for the passive cases, with a rod capacity of ATTSIM_BENCH_ROD_CAPACITY.
+attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar, ATTSIM_BENCH_ROD_CAPACITY>> passive;
 #ifdef ATTSIM_BENCH_IGRF_STEP
 /// The standard set in the IGRF-14 field of degree 13 (field/igrf_field.hpp), for the case all_inclined_igrf13.
 /// In an image of its own (ATTSIM_BENCH_IGRF_STEP): beside the other simulators its code takes GCC's
@@ -114,7 +118,8 @@ bool run_case(TorqueMix mix) {
 
 bool run_passive_case(PassiveMix mix) {
   using namespace attsim::host::bench;
-  if (passive.init(passive_params<Scalar>(mix), bench_rods<Scalar>(), bench_eddy<Scalar>(mix)) != attsim::Status::ok)
+  if (passive.init(passive_params<Scalar>(mix), bench_rods<Scalar, ATTSIM_BENCH_ROD_CAPACITY>(), bench_eddy<Scalar>(mix)) !=
+      attsim::Status::ok)
     return false;
   return count_case(passive, passive_mix_name(mix));
 }
