@@ -80,12 +80,7 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
     return read<T>(sim, out, [&](const Sim<T>& m) { return torques_out<T>(m.torques(), *out); }); \
   }                                                                                                    \
   attsim_status attsim_get_field_body_##S(const attsim_sim_##S* sim, T B_B[3]) {                        \
-    return read<T>(sim, B_B, [&](const Sim<T>& m) {                                                    \
-      const attsim::Vec3<T> b = m.field_body();                                                        \
-      if (!attsim::all_finite(b)) return ATTSIM_NON_FINITE_STATE;                                      \
-      copy3<T>(b, B_B);                                                                                \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return read<T>(sim, B_B, [&](const Sim<T>& m) { return finite_out<T>(m.field_body(), B_B); });     \
   }                                                                                                    \
   ATTSIM_DEFINE_COMMANDS(S, T)
 

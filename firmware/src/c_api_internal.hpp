@@ -180,6 +180,13 @@ attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f)
 }
 
 
+// v into out[0..2], or ATTSIM_NON_FINITE_STATE (nothing written) when v overflowed.
+template <typename T> attsim_status finite_out(const attsim::Vec3<T>& v, T out[3]) {
+  if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;
+  copy3<T>(v, out);
+  return ATTSIM_OK;
+}
+
 // The standard torques of telemetry tt into out; ATTSIM_NON_FINITE_STATE (nothing written) on overflow.
 template <typename T, typename Telemetry, typename Out> attsim_status torques_out(const Telemetry& tt, Out& out) {
   for (const attsim::Vec3<T>& v : tt.each)

@@ -71,13 +71,6 @@ attsim_status igrf_read(const typename IgrfApi<T>::Storage* storage, const Out* 
   return read_slot<IgrfSimSlot<T>>(storage, kIgrfSimMagic<T>, out, f);
 }
 
-// v into out[0..2], or ATTSIM_NON_FINITE_STATE (nothing written) when v overflowed.
-template <typename T> attsim_status finite_out(const attsim::Vec3<T>& v, T out[3]) {
-  if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;
-  copy3<T>(v, out);
-  return ATTSIM_OK;
-}
-
 }  // namespace
 
 extern "C" {
