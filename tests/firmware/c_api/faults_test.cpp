@@ -285,6 +285,27 @@ TEST(CApiFaults, StatusNamesOfAnyOtherIntAreUnknown) {
   STRCMP_EQUAL("unknown", attsim_status_name(ATTSIM_STATUS_INT_RANGE_));
 }
 
+// A field inside T's range whose components, rotated into the body axes, are not: the read-out refuses
+// it and writes nothing. B_e (R/r)³ is 0.75 max (it passes the init's range check), so on a polar orbit
+// at latitude 45° the radial component 2 B_e (R/r)³ sin φ is beyond max; no torque reads the field.
+template <typename Api>
+void check_field_body_overflow(attsim_status (*field_body)(const typename Api::Sim*, typename Api::T*)) {
+  using T = typename Api::T;
+  typename Api::Params p;
+  Api::params_default(&p);
+  p.magnet_enabled = 0;
+  p.shell_enabled = 0;
+  p.inclination = T(1.5707963267948966);
+  p.arg_latitude0 = T(0.7853981633974483);
+  const long double r = static_cast<long double>(p.orbit_radius) / static_cast<long double>(p.field_reference_radius);
+  p.field_equatorial = static_cast<T>(0.75L * static_cast<long double>(std::numeric_limits<T>::max()) * r * r * r);
+  typename Api::Sim sim;
+  LONGS_EQUAL(ATTSIM_OK, Api::init(&sim, &p));
+  T B[3] = {T(7), T(7), T(7)};
+  LONGS_EQUAL(ATTSIM_NON_FINITE_STATE, field_body(&sim, B));
+  CHECK(B[0] == T(7) && B[1] == T(7) && B[2] == T(7));
+}
+
 // The faults below were found by tests/fuzz/c_api_fuzzer.cpp (docs/reliability.md, findings fixed).
 TEST(CApiFaults, AQuaternionWhoseNormOverflowsIsNeverAcceptedAsZero) {
   check_quaternion_norm_overflow<CApi<float>>(8.0e7f);   // |q| grows ~1e26×: |q|² > FLT_MAX
@@ -294,6 +315,11 @@ TEST(CApiFaults, AQuaternionWhoseNormOverflowsIsNeverAcceptedAsZero) {
 TEST(CApiFaults, AFieldScaleBeyondTheRangeIsRejectedAtInit) {
   check_field_scale_overflow<CApi<float>>();
   check_field_scale_overflow<CApi<double>>();
+}
+
+TEST(CApiFaults, ABodyFieldBeyondTheRangeIsRefusedNotReturned) {
+  check_field_body_overflow<CApi<float>>(attsim_get_field_body_f);
+  check_field_body_overflow<CApi<double>>(attsim_get_field_body_d);
 }
 
 TEST(CApiFaults, AnEnergyBeyondTheRangeIsRefusedNotReturned) {
