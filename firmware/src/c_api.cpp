@@ -49,29 +49,16 @@ const char* attsim_status_name(attsim_status s) { return attsim::status_name(sta
   attsim_status attsim_init_##S(attsim_sim_##S* sim, const attsim_params_##S* p) { return init<T>(sim, p); } \
   attsim_status attsim_step_##S(attsim_sim_##S* sim, uint32_t n) { return step<T>(sim, n); }            \
   attsim_status attsim_get_quaternion_##S(const attsim_sim_##S* sim, T q_OB[4]) {                       \
-    return read<T>(sim, q_OB, [&](const Sim<T>& m) {                                     \
-      const attsim::Vec4<T> q = m.q_OB();                                                              \
-      for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                      \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return read<T>(sim, q_OB, quaternion_into<T>(q_OB));                                                \
   }                                                                                                    \
   attsim_status attsim_get_rate_##S(const attsim_sim_##S* sim, T omega_BN_B[3]) {                       \
-    return read<T>(sim, omega_BN_B, [&](const Sim<T>& m) {                               \
-      copy3<T>(m.omega_BN_B(), omega_BN_B);                                                            \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return read<T>(sim, omega_BN_B, rate_into<T>(omega_BN_B));                                          \
   }                                                                                                    \
   attsim_status attsim_get_angles_##S(const attsim_sim_##S* sim, T angles[3]) {                         \
-    return read<T>(sim, angles, [&](const Sim<T>& m) {                                   \
-      copy3<T>(m.angles(), angles);                                                                    \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return read<T>(sim, angles, angles_into<T>(angles));                                                \
   }                                                                                                    \
   attsim_status attsim_get_time_##S(const attsim_sim_##S* sim, T* t) {                                  \
-    return read<T>(sim, t, [&](const Sim<T>& m) {                                        \
-      *t = m.time();                                                                                   \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return read<T>(sim, t, time_into<T>(t));                                                            \
   }                                                                                                    \
   attsim_status attsim_get_energy_##S(const attsim_sim_##S* sim, T* energy) {                           \
     return read<T>(sim, energy, [&](const Sim<T>& m) { return to_c(m.energy(*energy)); }); \

@@ -180,6 +180,33 @@ attsim_status read(const typename Api<T>::Storage* storage, const Out* out, F f)
 }
 
 
+// The read-outs every configuration offers, as the f of read_slot: q_OB, omega_BN_B, the angles, t.
+template <typename T> auto quaternion_into(T q_OB[4]) {
+  return [q_OB](const auto& m) {
+    const attsim::Vec4<T> q = m.q_OB();
+    for (int i = 0; i < 4; ++i) q_OB[i] = q(i);
+    return ATTSIM_OK;
+  };
+}
+template <typename T> auto rate_into(T omega_BN_B[3]) {
+  return [omega_BN_B](const auto& m) {
+    copy3<T>(m.omega_BN_B(), omega_BN_B);
+    return ATTSIM_OK;
+  };
+}
+template <typename T> auto angles_into(T angles[3]) {
+  return [angles](const auto& m) {
+    copy3<T>(m.angles(), angles);
+    return ATTSIM_OK;
+  };
+}
+template <typename T> auto time_into(T* t) {
+  return [t](const auto& m) {
+    *t = m.time();
+    return ATTSIM_OK;
+  };
+}
+
 // v into out[0..2], or ATTSIM_NON_FINITE_STATE (nothing written) when v overflowed.
 template <typename T> attsim_status finite_out(const attsim::Vec3<T>& v, T out[3]) {
   if (!attsim::all_finite(v)) return ATTSIM_NON_FINITE_STATE;

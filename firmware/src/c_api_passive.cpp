@@ -126,29 +126,16 @@ extern "C" {
   }                                                                                                    \
   attsim_status attsim_passive_step_##S(attsim_passive_sim_##S* sim, uint32_t n) { return passive_step<T>(sim, n); } \
   attsim_status attsim_passive_get_quaternion_##S(const attsim_passive_sim_##S* sim, T q_OB[4]) {       \
-    return passive_read<T>(sim, q_OB, [&](const PassiveSim<T>& m) {                                    \
-      const attsim::Vec4<T> q = m.q_OB();                                                              \
-      for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                      \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return passive_read<T>(sim, q_OB, quaternion_into<T>(q_OB));                                        \
   }                                                                                                    \
   attsim_status attsim_passive_get_rate_##S(const attsim_passive_sim_##S* sim, T omega_BN_B[3]) {       \
-    return passive_read<T>(sim, omega_BN_B, [&](const PassiveSim<T>& m) {                              \
-      copy3<T>(m.omega_BN_B(), omega_BN_B);                                                            \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return passive_read<T>(sim, omega_BN_B, rate_into<T>(omega_BN_B));                                  \
   }                                                                                                    \
   attsim_status attsim_passive_get_angles_##S(const attsim_passive_sim_##S* sim, T angles[3]) {         \
-    return passive_read<T>(sim, angles, [&](const PassiveSim<T>& m) {                                  \
-      copy3<T>(m.angles(), angles);                                                                    \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return passive_read<T>(sim, angles, angles_into<T>(angles));                                        \
   }                                                                                                    \
   attsim_status attsim_passive_get_time_##S(const attsim_passive_sim_##S* sim, T* t) {                  \
-    return passive_read<T>(sim, t, [&](const PassiveSim<T>& m) {                                       \
-      *t = m.time();                                                                                   \
-      return ATTSIM_OK;                                                                                \
-    });                                                                                                \
+    return passive_read<T>(sim, t, time_into<T>(t));                                                    \
   }                                                                                                    \
   attsim_status attsim_passive_get_energy_##S(const attsim_passive_sim_##S* sim, T* energy) {           \
     return passive_read<T>(sim, energy, [&](const PassiveSim<T>& m) { return to_c(m.energy(*energy)); }); \

@@ -87,23 +87,13 @@ extern "C" {
     return step_slot<IgrfSimSlot<T>>(sim, kIgrfSimMagic<T>, n);                                          \
   }                                                                                                      \
   attsim_status attsim_igrf_sim_get_quaternion_##S(const attsim_igrf_sim_##S* sim, T q_OB[4]) {          \
-    return igrf_read<T>(sim, q_OB, [&](const IgrfSim<T>& m) {                                            \
-      const attsim::Vec4<T> q = m.q_OB();                                                                \
-      for (int i = 0; i < 4; ++i) q_OB[i] = q(i);                                                        \
-      return ATTSIM_OK;                                                                                  \
-    });                                                                                                  \
+    return igrf_read<T>(sim, q_OB, quaternion_into<T>(q_OB));                                           \
   }                                                                                                      \
   attsim_status attsim_igrf_sim_get_rate_##S(const attsim_igrf_sim_##S* sim, T omega_BN_B[3]) {          \
-    return igrf_read<T>(sim, omega_BN_B, [&](const IgrfSim<T>& m) {                                      \
-      copy3<T>(m.omega_BN_B(), omega_BN_B);                                                              \
-      return ATTSIM_OK;                                                                                  \
-    });                                                                                                  \
+    return igrf_read<T>(sim, omega_BN_B, rate_into<T>(omega_BN_B));                                     \
   }                                                                                                      \
   attsim_status attsim_igrf_sim_get_time_##S(const attsim_igrf_sim_##S* sim, T* t) {                     \
-    return igrf_read<T>(sim, t, [&](const IgrfSim<T>& m) {                                               \
-      *t = m.time();                                                                                     \
-      return ATTSIM_OK;                                                                                  \
-    });                                                                                                  \
+    return igrf_read<T>(sim, t, time_into<T>(t));                                                       \
   }                                                                                                      \
   attsim_status attsim_igrf_sim_get_field_body_##S(const attsim_igrf_sim_##S* sim, T B_B[3]) {                \
     return igrf_read<T>(sim, B_B, [&](const IgrfSim<T>& m) { return finite_out<T>(m.field_body(), B_B); }); \
