@@ -37,12 +37,12 @@ target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_SCALAR=${ATTS
 target_compile_options(attsim_bench_image PRIVATE ${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}
                        -fno-threadsafe-statics -ffunction-sections -fdata-sections)
 target_link_libraries(attsim_bench_image PRIVATE attsim_firmware_headers attsim::baremetal)
-# The IGRF step case (all_inclined_igrf13) in an image of its own (see bench_image.cpp), e.g.
-#   cmake -S host/bench/target -B build/bench-m4f-igrf --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_IGRF_STEP=ON
 # The passive cases' rod capacity (the C API's is 8), e.g. -DATTSIM_BENCH_ROD_CAPACITY=4 for a C++ flight
 # build sized to the four rods it flies (docs/performance.md).
 set(ATTSIM_BENCH_ROD_CAPACITY 8 CACHE STRING "Rod capacity of the passive cases (4 to 32)")
 target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_ROD_CAPACITY=${ATTSIM_BENCH_ROD_CAPACITY})
+# The IGRF step case (all_inclined_igrf13) in an image of its own (see bench_image.cpp), e.g.
+#   cmake -S host/bench/target -B build/bench-m4f-igrf --toolchain toolchains/cortex-m4f.cmake -DATTSIM_BENCH_IGRF_STEP=ON
 option(ATTSIM_BENCH_IGRF_STEP "Count an RK4 step in IGRF-14 of degree 13 (only that case's figures are meant)" OFF)
 if(ATTSIM_BENCH_IGRF_STEP)
   target_compile_definitions(attsim_bench_image PRIVATE ATTSIM_BENCH_IGRF_STEP)

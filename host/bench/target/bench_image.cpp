@@ -73,7 +73,7 @@ void report(unsigned first, const char* kind, const char* name, std::uint32_t re
 
 attsim::Simulator<Scalar> sim;  //!< one simulator, re-initialised per case (static storage, as on board)
 #ifndef ATTSIM_BENCH_ROD_CAPACITY
-#define ATTSIM_BENCH_ROD_CAPACITY 8  // the C API's capacity (ATTSIM_ROD_CAPACITY)
+#error "ATTSIM_BENCH_ROD_CAPACITY is set by host/bench/target/CMakeLists.txt (default 8, the C API's)"
 #endif
 /// The same for the passive cases, with a rod capacity of ATTSIM_BENCH_ROD_CAPACITY.
 attsim::Simulator<Scalar, attsim::PassiveMagneticModels<Scalar, ATTSIM_BENCH_ROD_CAPACITY>> passive;
