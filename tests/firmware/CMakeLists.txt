@@ -15,6 +15,7 @@ set(firmware_tests
   dynamics/jacobi_integral_test
   integrators/rk4_order_test
   integrators/compensated_sum_test
+  integrators/compensated_unit_norm_test
   sim/simulator_params_test
   sim/simulator_step_test
   sim/invariants_test

@@ -24,6 +24,8 @@ namespace attsim {
   template struct EddyCurrentDamping<T>;                                                                  \
   template void sin_cos_quarter_wave<T>(T, T&, T&) noexcept;                                              \
   template class Rk4<StateVector<T>>;                                                                     \
+  template T unit_norm_deviation<T>(const T*, const T*) noexcept;                                         \
+  template void compensated_unit_norm<T>(const T*, T*) noexcept;                                          \
   template class DipoleField<T>;                                                                          \
   template class IgrfField<T, 13>;                                                                        \
   template struct IgrfFieldParams<T>;                                                                     \

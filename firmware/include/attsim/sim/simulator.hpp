@@ -10,10 +10,10 @@
 // state, the quaternion's squared norm, or the time at the end of the call would not be a finite number.
 //
 // The state update is compensated (integrators/compensated_sum.hpp): the state is carried as x + e,
-// so the rounding of x + dx is not lost at every step. The stored quaternion is not renormalised at
-// every step (a renormalisation rounds q again, which is exactly what the compensation removes): the
-// direction cosines divide by |q|², so every result is independent of |q|, and q is brought back to
-// unit norm, with its error term, only when | |q|² − 1 | exceeds renormalise_above.
+// so the rounding of x + dx is not lost at every step. After every step the quaternion q + e is brought
+// back to unit norm through its error term (integrators/compensated_unit_norm.hpp), so q is not rounded
+// again; only past | |q|² − 1 | = renormalise_above (a spin too fast for the step) are q and e scaled.
+// The direction cosines divide by |q|², so no result depends on the stored |q| itself.
 // q_OB() reads the quaternion out normalised.
 //
 // Simulator<T, Models> runs any model set (dynamics/model_set.hpp, sim/model_sets.hpp): init(p, extra...)
@@ -35,6 +35,7 @@
 #include "attsim/dynamics/jacobi_integral.hpp"
 #include "attsim/dynamics/model_set.hpp"
 #include "attsim/integrators/compensated_sum.hpp"
+#include "attsim/integrators/compensated_unit_norm.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/sim/model_sets.hpp"
@@ -72,9 +73,9 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   static constexpr int model_state_size = Models::state_size;  //!< models' variables after the attitude's 7
 
   static constexpr std::uint32_t max_steps_per_call = 1u << 24;  //!< step(n) refuses larger n
-  /// [-] bound on | |q|² − 1 | of the stored quaternion; past it, step() renormalises q. 2^-10 keeps q
-  /// far inside the range where |q|² is accurate, and RK4 on a slow attitude motion drifts |q| by less
-  /// than 1e-4 over 10^5 steps, so the renormalisation is rare.
+  /// [-] bound on | |q|² − 1 | of the stored quaternion past which step() scales q and e by 1/|q|
+  /// before the correction through the error term (which is first order in | |q|² − 1 |). RK4 on an
+  /// attitude motion the step resolves moves |q|² by far less in one step, so the scaling is rare.
   static constexpr T renormalise_above = T(0.0009765625);  // 2^-10, exact in every scalar
 
   /// Validates p and the extra models and sets the simulator up; on error the simulator is left as it
@@ -133,14 +134,15 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
       compensated_add(x_, e_, dx);
       const T q_norm2 = x_.template head<4>().squaredNorm();
       if (!(std::fabs(q_norm2 - T(1)) <= renormalise_above)) {
-        // q and its error term are scaled together, so the compensation is kept; the products' own
-        // rounding (half an ulp) is paid once per renormalisation, which is rare. (Adding the correction
-        // q (1/|q| − 1) through the compensated sum instead cancels q to zero when |q| is far from 1.)
-        // Outside the normal range, |q|² is zero or inaccurate: that is a failure below.
+        // Far from unit norm (a spin too fast for the step): q and its error term are scaled together,
+        // which pays the products' rounding (half an ulp) once. Outside the normal range, |q|² is zero
+        // or inaccurate: that is a failure below.
         const T inv = T(1) / std::sqrt(q_norm2);
         x_.template head<4>() *= inv;
         e_.template head<4>() *= inv;
       }
+      // Every step: the correction to unit norm goes into the error term, q is not rounded again.
+      compensated_unit_norm(x_.data(), e_.data());
       if constexpr (model_state_size > 0) {
         // A variable held in its domain is exact there: its error term goes.
         const std::uint32_t h = sys_.torques.constrain(x_.data() + 7);
