@@ -41,6 +41,10 @@ add_executable(attsim_bench_float_gain float_gain.cpp)
 target_link_libraries(attsim_bench_float_gain PRIVATE attsim_bench_common attsim_host_cli)
 target_compile_options(attsim_bench_float_gain PRIVATE ${ATTSIM_WARNINGS})
 
+add_executable(attsim_bench_float_spread float_spread.cpp)
+target_link_libraries(attsim_bench_float_spread PRIVATE attsim_bench_common attsim_host_cli)
+target_compile_options(attsim_bench_float_spread PRIVATE ${ATTSIM_WARNINGS})
+
 # attsim_bench_campaign: campaign throughput (threads, schedules, per-run overhead); bench_report.py adds
 # mpirun -np 1/2 of the attsim binary when it was built with MPI.
 if(TARGET attsim_host_campaign_cli)

@@ -72,6 +72,9 @@ TEST(CompensatedUnitNorm, TheFloatDeviationIsExactToAFewUlpsOfItselfAndOfAnUlp) 
 }
 
 TEST(CompensatedUnitNorm, TheDoubleDeviationIsExactToFarBelowAnUlp) {
+  // The reference needs a wider long double (x86-64, aarch64); where long double is double (armhf) the
+  // float case above is the check.
+  if (std::numeric_limits<long double>::digits <= std::numeric_limits<double>::digits) return;
   Cases cases;
   long double worst = 0;
   for (int k = 0; k < 20000; ++k) {

@@ -11,10 +11,14 @@
 //   s is in [1/2, 2]);
 //   δ = (s − 1) + (c + Σ r_i + 2 Σ q_i e_i), every term after the first a few ulps at most, so their
 //   rounding is a few ulps of an ulp; Σ e_i² (an ulp squared) is left out.
-// Valid for | |q|² − 1 | <= 1/4 (s in [1/2, 2]); the simulator calls it within 2^-10. Compiler contract as
-// for the compensated sum (core/fp_model.hpp, docs/integration.md): the products and sums rounded as
-// written, no reassociation, no contraction of p_i into the sums (-ffp-contract=off);
-// tests/firmware/integrators/compensated_unit_norm_test.cpp fails when the exact terms are lost.
+// Valid for | |q|² − 1 | <= 1/4 (s in [1/2, 2]); the simulator calls it within 2^-10.
+// Compiler contract (core/fp_model.hpp, docs/integration.md): sums rounded as written, no reassociation.
+// The firmware allows contraction into fused multiply-adds (-ffp-contract=fast), which may fuse a product
+// q_i² into a sum that must see it rounded; so p_i is formed as fma(q_i, q_i, 0), the rounded product as
+// a value no compiler fuses further (folding it to q_i · q_i could change the sign of a zero result,
+// which IEEE semantics forbid). tests/firmware/integrators/compensated_unit_norm_test.cpp, run on
+// the host and under qemu on both Linux targets (which have fused multiply-adds), fails when an exact
+// term is lost.
 #pragma once
 
 #include <cmath>
@@ -36,14 +40,13 @@ template <typename T> inline T two_sum(T a, T b, T& err) noexcept {
 /// |q + e|² − 1 [-] for the 4 components q[0..3] and their error terms e[0..3], accurate to a few ulps
 /// of the scalar's ulp (| |q|² − 1 | <= 1/4).
 template <typename T> inline T unit_norm_deviation(const T* q, const T* e) noexcept {
-  T p[4], r = T(0), qe = T(0);
-  for (int i = 0; i < 4; ++i) {
-    p[i] = q[i] * q[i];
-    r += std::fma(q[i], q[i], -p[i]);
-    qe += q[i] * e[i];
-  }
+  const T p0 = std::fma(q[0], q[0], T(0)), p1 = std::fma(q[1], q[1], T(0));
+  const T p2 = std::fma(q[2], q[2], T(0)), p3 = std::fma(q[3], q[3], T(0));
+  const T r = (std::fma(q[0], q[0], -p0) + std::fma(q[1], q[1], -p1)) +
+              (std::fma(q[2], q[2], -p2) + std::fma(q[3], q[3], -p3));
+  const T qe = (q[0] * e[0] + q[1] * e[1]) + (q[2] * e[2] + q[3] * e[3]);
   T c1, c2, c3;
-  const T s = detail::two_sum(detail::two_sum(detail::two_sum(p[0], p[1], c1), p[2], c2), p[3], c3);
+  const T s = detail::two_sum(detail::two_sum(detail::two_sum(p0, p1, c1), p2, c2), p3, c3);
   return (s - T(1)) + (((c1 + c2) + c3) + r + T(2) * qe);
 }
 
