@@ -4,8 +4,9 @@
 // checked reference of host/cli/comparison.hpp, at the scenario's report times: the maximum attitude
 // error angle of the firmware in double, in float with the plain update (plain_update.hpp: increment
 // rounded into the state, q renormalised every step), in float as the simulator runs it (compensated),
-// and the float floor (float right-hand side, long double state and update). The gain is plain /
-// compensated.
+// the float floor (float right-hand side, long double state and update), and the double simulator
+// given the parameters rounded to float (the float step 0.1f included): what representing the satellite
+// in float costs by itself, which no float arithmetic can remove. The gain is plain / compensated.
 // Usage: attsim_bench_float_gain [SCENARIO.toml ...]
 #include <cmath>
 #include <cstdio>
@@ -50,8 +51,8 @@ int main(int argc, char** argv) {
     }
     scenarios.push_back(*r.scenario);
   }
-  std::printf("%-48s %10s %12s %12s %12s %8s\n", "scenario", "double", "float plain", "float", "float floor",
-              "gain");
+  std::printf("%-48s %10s %12s %12s %12s %12s %8s\n", "scenario", "double", "float plain", "float", "float floor",
+              "float params", "gain");
   for (const host::Scenario& s : scenarios) {
     cli::ReferenceCheck check;
     const host::reference::ReferenceRun ref = cli::checked_reference(s, {}, check);
@@ -59,7 +60,11 @@ int main(int argc, char** argv) {
     const double fp = plain_float_error(s, ref);
     const double f = cli::firmware_errors<float>(s, ref).max_angle_error_rad;
     const double floor = cli::float_floor_errors(s, ref).max_angle_error_rad;
-    std::printf("%-48s %10.2e %12.2e %12.2e %12.2e %8.1f\n", s.source.c_str(), d, fp, f, floor, fp / f);
+    host::Scenario rounded = s;
+    rounded.params = host::params_cast<double>(host::params_cast<float>(s.params));
+    const double params = cli::firmware_errors<double>(rounded, ref).max_angle_error_rad;
+    std::printf("%-48s %10.2e %12.2e %12.2e %12.2e %12.2e %8.1f\n", s.source.c_str(), d, fp, f, floor, params,
+                fp / f);
   }
   return 0;
 }

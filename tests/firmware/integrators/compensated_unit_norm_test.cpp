@@ -55,7 +55,7 @@ TEST_GROUP(CompensatedUnitNorm){};
 TEST(CompensatedUnitNorm, TheFloatDeviationIsExactToAFewUlpsOfItselfAndOfAnUlp) {
   // Bound: 8u|δ| (the last additions' rounding) + 8u² (the dropped Σ e², the small terms' rounding),
   // u = 2^-24. Premise: summed in float, the deviation is wrong by far more in some case.
-  const long double u = std::numeric_limits<float>::epsilon() / 2.0L;
+  const long double u = static_cast<long double>(std::numeric_limits<float>::epsilon()) / 2;
   Cases cases;
   long double worst_excess = -1, worst_naive = 0;
   for (int k = 0; k < 20000; ++k) {
@@ -87,7 +87,7 @@ TEST(CompensatedUnitNorm, TheDoubleDeviationIsExactToFarBelowAnUlp) {
 }
 
 TEST(CompensatedUnitNorm, TheCorrectionLeavesTheQuaternionAndBringsItsSumToUnitNormToSecondOrder) {
-  const long double u = std::numeric_limits<float>::epsilon() / 2.0L;
+  const long double u = static_cast<long double>(std::numeric_limits<float>::epsilon()) / 2;
   Cases cases;
   for (int k = 0; k < 2000; ++k) {
     float q[4], e[4];

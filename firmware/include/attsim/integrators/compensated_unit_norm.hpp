@@ -16,9 +16,8 @@
 // The firmware allows contraction into fused multiply-adds (-ffp-contract=fast), which may fuse a product
 // q_i² into a sum that must see it rounded; so p_i is formed as fma(q_i, q_i, 0), the rounded product as
 // a value no compiler fuses further (folding it to q_i · q_i could change the sign of a zero result,
-// which IEEE semantics forbid). tests/firmware/integrators/compensated_unit_norm_test.cpp, run on
-// the host and under qemu on both Linux targets (which have fused multiply-adds), fails when an exact
-// term is lost.
+// which IEEE semantics forbid). tests/firmware/integrators/compensated_unit_norm_test.cpp fails when an
+// exact term is lost; it passes built for the host with -march=haswell -ffp-contract=fast as well.
 #pragma once
 
 #include <cmath>
