@@ -2,7 +2,7 @@
 //
 // Instantiating the firmware with Counted instead of float/double counts exactly the arithmetic its
 // templates do: every +, −, ×, ÷ (compound forms and negation included), sqrt, sin, cos, as executed,
-// into the global tally `counted_ops`. Comparisons, copies, fabs, floor and conversions from literals
+// into the global tally `counted_ops`; a fused multiply-add counts as one multiplication and one addition. Comparisons, copies, fabs, floor and conversions from literals
 // are free.
 // For the flop count of docs/performance.md (attsim_bench_flops); host only.
 //
@@ -64,6 +64,11 @@ inline bool operator==(Counted a, Counted b) { return a.v == b.v; }
 inline bool operator!=(Counted a, Counted b) { return a.v != b.v; }
 
 inline Counted sqrt(Counted a) { ++counted_ops.sqrt; return Counted(std::sqrt(a.v)); }
+inline Counted fma(Counted a, Counted b, Counted c) {
+  ++counted_ops.mul;
+  ++counted_ops.add;
+  return Counted(std::fma(a.v, b.v, c.v));
+}
 inline Counted sin(Counted a) { ++counted_ops.trig; return Counted(std::sin(a.v)); }
 inline Counted cos(Counted a) { ++counted_ops.trig; return Counted(std::cos(a.v)); }
 inline Counted atan2(Counted a, Counted b) { ++counted_ops.trig; return Counted(std::atan2(a.v, b.v)); }
@@ -79,6 +84,7 @@ inline bool isinf(Counted a) { return std::isinf(a.v); }
 namespace std {
 // The qualified calls of the firmware (see the file comment).
 using attsim::host::bench::sqrt;
+using attsim::host::bench::fma;
 using attsim::host::bench::sin;
 using attsim::host::bench::cos;
 using attsim::host::bench::atan2;

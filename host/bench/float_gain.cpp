@@ -5,7 +5,7 @@
 // error angle of the firmware in double, in float with the plain update (plain_update.hpp: increment
 // rounded into the state, q renormalised every step), in float as the simulator runs it (compensated),
 // the float floor (float right-hand side, long double state and update), and the double simulator
-// given the parameters rounded to float (the float step 0.1f included): what representing the satellite
+// given the parameters rounded to float (the step included): what representing the satellite
 // in float costs by itself, which no float arithmetic can remove. The gain is plain / compensated.
 // Usage: attsim_bench_float_gain [SCENARIO.toml ...]
 #include <cmath>
