@@ -99,3 +99,34 @@ TEST(Invariants, MagneticTorqueAloneInAFixedFieldKeepsEnergyAndMomentumAlongTheF
   DOUBLES_EQUAL(0.0, (energy() - E0) / std::fabs(E0), 1e-9);
   DOUBLES_EQUAL(0.0, (h_along_field() - h0) / std::fabs(h0), 1e-9);
 }
+
+TEST(Invariants, AnAxisymmetricBodyFreeOfTorqueKeepsItsAxialRateExactlyInFloat) {
+  // A = B: Euler's C ω̇_z = (A − B) ω_x ω_y + M_z is exactly zero without torque, so ω_z is constant
+  // while ω_x, ω_y precess about the axis (a closed form). In float every step must leave ω_z bit for
+  // bit as it was: a gyroscopic term formed from two rounded products (ω_x B ω_y − ω_y A ω_x) would not.
+  attsim::SimulatorParams<float> p;
+  p.gravity_gradient.enabled = false;
+  p.inertia = Vec3<float>(0.03f, 0.03f, 0.006f);
+  // A slow axial rate (its ulp 1e-10 rad/s) under a fast transverse one: rounding noise in the axial
+  // equation would move it within a few steps. The transverse rate turns at (C − A)/A ω_z = −1.6e-3 rad/s.
+  p.omega_BN_B = Vec3<float>(0.06f, -0.08f, 0.002f);
+  p.dt = 1.0f;
+  attsim::Simulator<float> sim;
+  CHECK(sim.init(p) == Status::ok);
+  const float w_z = sim.omega_BN_B()(2);
+  double transverse_max = 0, transverse_min = 1, w_x_min = 1, w_x_max = -1;
+  for (int i = 0; i < 20000; ++i) {
+    CHECK(sim.step(1) == Status::ok);
+    CHECK(sim.omega_BN_B()(2) == w_z);
+    const double w_x = static_cast<double>(sim.omega_BN_B()(0));
+    const double t = std::hypot(w_x, static_cast<double>(sim.omega_BN_B()(1)));
+    transverse_max = std::fmax(transverse_max, t);
+    transverse_min = std::fmin(transverse_min, t);
+    w_x_min = std::fmin(w_x_min, w_x);
+    w_x_max = std::fmax(w_x_max, w_x);
+  }
+  // Premise: the transverse rate turns about the axis (ω_x takes both signs) at its constant magnitude.
+  CHECK(w_x_min < -0.09 && w_x_max > 0.09);
+  DOUBLES_EQUAL(0.1, transverse_max, 1e-6);
+  DOUBLES_EQUAL(0.1, transverse_min, 1e-6);
+}

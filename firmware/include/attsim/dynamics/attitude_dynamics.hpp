@@ -3,7 +3,8 @@
 // State x = (q_OB, omega_BN_B, models' variables) (dynamics/model.hpp). Equations (docs/model.md §2):
 //   ω_rel = ω − ω0 Ŷ_B                      (omega_BO_B, relative to the orbital frame)
 //   q̇_OB = ½ q_OB ⊗ (0, ω_rel)              (kinematics; reproduces dv_B/dt = v_B × ω_rel for v fixed in O)
-//   J ω̇ = M − ω × J ω                       (Euler's equations, J = diag(A, B, C))
+//   J ω̇ = M − ω × J ω                       (Euler's equations, J = diag(A, B, C):
+//                                           A ω̇_x = M_x + (B − C) ω_y ω_z, and cyclically)
 //   ṡ = the models' own state equations (dynamics/model_set.hpp)
 // The field, the rates and every torque are evaluated from the stage state and the stage time t.
 // Cost (docs/performance.md): one direction-cosine matrix per evaluation, shared by the kinematics,
@@ -145,15 +146,19 @@ template <typename T, typename ModelSetT, typename FieldT = DipoleField<T>> stru
     dxdt(1) = qw * h0 + qy * h2 - qz * h1;
     dxdt(2) = qw * h1 - qx * h2 + qz * h0;
     dxdt(3) = qw * h2 + qx * h1 - qy * h0;
-    // ω̇ = J⁻¹ (M − ω × J ω).
+    // ω̇ = J⁻¹ (M − ω × J ω) in Euler's component form, A ω̇_x = M_x + (B − C) ω_y ω_z and cyclically:
+    // the gyroscopic term is formed from the difference of the moments, which is exact when they are
+    // within a factor 2 (Sterbenz), so an axisymmetric body (A = B) gets exactly none about its axis.
+    // (ω_y C ω_z − ω_z B ω_y, two rounded products, leaves their rounding there instead; in float that
+    // noise, grown by the motion, was most of the float floor on the default satellite, docs/performance.md.)
     const Vec3<T> M = torques.total(c, x.data() + 7, dxdt.data() + 7);
-    const T Jw0 = inertia(0) * w0, Jw1 = inertia(1) * w1, Jw2 = inertia(2) * w2;
+    const T d0 = inertia(1) - inertia(2), d1 = inertia(2) - inertia(0), d2 = inertia(0) - inertia(1);
     // Multiplied by the stored 1/J rather than divided: a division is the slowest operation on the path
     // of every stage. The rounded reciprocal makes this the body whose moments are within half an ulp of
     // (A, B, C) (6e-8 relative in float), far below what any inertia is known to (docs/performance.md).
-    dxdt(4) = (M(0) - (w1 * Jw2 - w2 * Jw1)) * inv_inertia(0);
-    dxdt(5) = (M(1) - (w2 * Jw0 - w0 * Jw2)) * inv_inertia(1);
-    dxdt(6) = (M(2) - (w0 * Jw1 - w1 * Jw0)) * inv_inertia(2);
+    dxdt(4) = (M(0) + d0 * (w1 * w2)) * inv_inertia(0);
+    dxdt(5) = (M(1) + d1 * (w2 * w0)) * inv_inertia(1);
+    dxdt(6) = (M(2) + d2 * (w0 * w1)) * inv_inertia(2);
   }
 };
 
