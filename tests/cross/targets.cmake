@@ -47,19 +47,19 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   # Every goal but text is met and enforced: state, the step's call-graph stack and the painted stack
   # (which includes libm's sinf/cosf frames on an inclined orbit). Text: the compensated state update,
   # its norm check, the unit read-out of q and the correction to unit norm through the error term take
-  # the firmware to 8527 B (docs/integration.md, Findings 6), so the enforced budget is 8576 B, within
+  # the firmware to 8515 B (docs/integration.md, Findings 6), so the enforced budget is 8576 B, within
   # the 512 B the product allows above the 8192 B goal.
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
   set(ATTSIM_CROSS_BUDGET_float "text=8576;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
-  # The closed-loop configuration's own row (the standard models plus the two command inputs; 9384 B
+  # The closed-loop configuration's own row (the standard models plus the two command inputs; 9372 B
   # of text with the correction to unit norm through the error term).
   set(ATTSIM_CROSS_CLOSED_LOOP ON)
   set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "text=9472;data=0;bss=0;state=288;stack=512")
   # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.
   set(ATTSIM_CROSS_IGRF_BUDGET_float "text=24576;data=0;bss=0;state=1024;stack=512")
-  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12.5 KiB text (12588 B with
+  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12.5 KiB text (12552 B with
   # the correction to unit norm through the error term, 12164 B without), the state within its C storage
   # (attsim_passive_sim_f, 1088 B), 704 B stack.
   set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12800;data=0;bss=0;state=1088;stack=704")
