@@ -149,8 +149,9 @@ template <typename T, typename ModelSetT, typename FieldT = DipoleField<T>> stru
     // ω̇ = J⁻¹ (M − ω × J ω) in Euler's component form, A ω̇_x = M_x + (B − C) ω_y ω_z and cyclically:
     // the gyroscopic term is formed from the difference of the moments, which is exact when they are
     // within a factor 2 (Sterbenz), so an axisymmetric body (A = B) gets exactly none about its axis.
-    // (ω_y C ω_z − ω_z B ω_y, two rounded products, leaves their rounding there instead; in float that
-    // noise, grown by the motion, was most of the float floor on the default satellite, docs/performance.md.)
+    // (Written as ω_y C ω_z − ω_z B ω_y the term carries the rounding of two products even at A = B; in
+    // float that noise, grown by the motion, is most of the float error of an axisymmetric satellite:
+    // docs/performance.md.)
     const Vec3<T> M = torques.total(c, x.data() + 7, dxdt.data() + 7);
     const T d0 = inertia(1) - inertia(2), d1 = inertia(2) - inertia(0), d2 = inertia(0) - inertia(1);
     // Multiplied by the stored 1/J rather than divided: a division is the slowest operation on the path
