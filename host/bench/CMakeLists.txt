@@ -2,6 +2,8 @@
 #   attsim_bench_step            Google Benchmark: ns per RK4 step, attsim vs Boost.Odeint vs plain
 #   attsim_bench_work_precision  attitude error against the reference vs cost, dt over two decades
 #   attsim_bench_flops           floating-point operations of one step, counted by an instrumented scalar
+#   attsim_bench_float_gain      float plain / compensated / floor / float parameters, scenario by scenario
+#   attsim_bench_float_spread    float and float-floor errors over neighbouring initial attitudes
 #   attsim_insn_count            qemu TCG plugin counting guest instructions between two markers
 # The Cortex-M images the plugin counts are a separate CMake project (host/bench/target), and
 # bench_report.py runs everything and writes out/bench.json.
