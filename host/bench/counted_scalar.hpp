@@ -2,8 +2,8 @@
 //
 // Instantiating the firmware with Counted instead of float/double counts exactly the arithmetic its
 // templates do: every +, −, ×, ÷ (compound forms and negation included), sqrt, sin, cos, as executed,
-// into the global tally `counted_ops`; a fused multiply-add counts as one multiplication and one addition. Comparisons, copies, fabs, floor and conversions from literals
-// are free.
+// into the global tally `counted_ops`; a fused multiply-add counts as one multiplication and one
+// addition. Comparisons, copies, fabs, floor and conversions from literals are free.
 // For the flop count of docs/performance.md (attsim_bench_flops); host only.
 //
 // The firmware calls std::sqrt, std::sin, ... by their qualified names, so the overloads for Counted

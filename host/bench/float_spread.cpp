@@ -15,6 +15,7 @@
 #include <numeric>
 #include <vector>
 
+#include "attsim/math/quaternion.hpp"
 #include "cli/comparison.hpp"
 #include "scenario/scenario_loader.hpp"
 
@@ -67,10 +68,7 @@ int main(int argc, char** argv) {
     host::Scenario s = base;
     const double half = 0.5 * turn_step_rad * k;
     const Vec4<double> turn(std::cos(half), 0.0, std::sin(half), 0.0);
-    const Vec4<double> q = s.params.q_OB;
-    // q ⊗ turn (Hamilton product): the attitude turned about body y.
-    s.params.q_OB = Vec4<double>(q(0) * turn(0) - q(2) * turn(2), q(1) * turn(0) - q(3) * turn(2),
-                                 q(2) * turn(0) + q(0) * turn(2), q(3) * turn(0) + q(1) * turn(2));
+    s.params.q_OB = quaternion_multiply<double>(s.params.q_OB, turn);  // the attitude turned about body y
     cli::ReferenceCheck check;
     const host::reference::ReferenceRun ref = cli::checked_reference(s, {}, check);
     const cli::FirmwareErrors f = cli::firmware_errors<float>(s, ref);

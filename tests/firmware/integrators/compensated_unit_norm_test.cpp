@@ -10,6 +10,7 @@
 
 #include "attsim/integrators/compensated_unit_norm.hpp"
 #include "attsim/sim/simulator.hpp"
+#include "support/random_attitude.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -25,25 +26,16 @@ template <typename T> long double exact_deviation(const T* q, const T* e) {
   return s - 1;
 }
 
-// A deterministic spread of quaternions near unit norm, error terms up to half an ulp of each component,
-// and norms off by up to `off`: the k-th case of a fixed linear congruential sequence.
+// Quaternions of uniformly random attitude with norms off by up to `off`, and error terms up to half an
+// ulp of each component (the reproducible generator of the suites).
 struct Cases {
-  std::uint32_t state = 12345u;
-  double uniform() {  // [-1, 1)
-    state = state * 1664525u + 1013904223u;
-    return static_cast<double>(state >> 8) / 8388608.0 - 1.0;
-  }
+  attsim::test::Random random{12345u};
   template <typename T> void next(T* q, T* e, double off) {
-    double v[4], n2 = 0;
-    for (double& c : v) {
-      c = uniform();
-      n2 += c * c;
-    }
-    const double scale = (1.0 + off * uniform()) / std::sqrt(n2);
+    const attsim::Vec4<double> v = random.unit_quaternion() * (1.0 + off * random.uniform(-1.0, 1.0));
     for (int i = 0; i < 4; ++i) {
-      q[i] = static_cast<T>(v[i] * scale);
+      q[i] = static_cast<T>(v(i));
       const T ulp = std::nextafter(std::fabs(q[i]), T(2)) - std::fabs(q[i]);
-      e[i] = static_cast<T>(0.5 * uniform()) * ulp;
+      e[i] = static_cast<T>(random.uniform(-0.5, 0.5)) * ulp;
     }
   }
 };
