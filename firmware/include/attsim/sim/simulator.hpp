@@ -146,9 +146,11 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
       if constexpr (model_state_size > 0) {
         // A variable held in its domain is exact there: its error term goes.
         const std::uint32_t h = sys_.torques.constrain(x_.data() + 7);
-        for (int k = 0; k < model_state_size; ++k)
-          if ((h >> k) & 1u) e_(7 + k) = T(0);
-        held_now |= h;
+        if (h != 0u) {
+          for (int k = 0; k < model_state_size; ++k)
+            if ((h >> k) & 1u) e_(7 + k) = T(0);
+          held_now |= h;
+        }
       }
       if (!all_finite(x_) || !(q_norm2 >= std::numeric_limits<T>::min()) ||
           !(q_norm2 <= std::numeric_limits<T>::max())) {
