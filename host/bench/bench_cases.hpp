@@ -55,11 +55,13 @@ template <typename T> SimulatorParams<T> bench_params(TorqueMix mix) {
 }
 
 /// The passive-magnetic cases (PassiveMagneticModels, rod capacity 8): all four standard torques plus
-/// four hysteresis rods (two along body x, two along body y), with or without eddy-current damping.
+/// four hysteresis rods (two along body x, two along body y: two identical pairs, each evaluated once),
+/// with or without eddy-current damping; and four rods on four different axes (each evaluated).
 enum class PassiveMix {
   rods4,           //!< all four torques and four rods, equatorial orbit
   rods4_eddy,      //!< the same with eddy-current damping
   rods4_inclined,  //!< all four torques and four rods on the 51.6° orbit (the field rotates in O)
+  rods4_distinct,  //!< all four torques and four rods on four axes, equatorial orbit
 };
 
 constexpr const char* passive_mix_name(PassiveMix mix) noexcept {
@@ -67,21 +69,26 @@ constexpr const char* passive_mix_name(PassiveMix mix) noexcept {
     case PassiveMix::rods4: return "rods4";
     case PassiveMix::rods4_eddy: return "rods4_eddy";
     case PassiveMix::rods4_inclined: return "rods4_inclined";
+    case PassiveMix::rods4_distinct: return "rods4_distinct";
   }
   return "?";
 }
 
 /// Four rods of 1 mm diameter and 95 mm length (V = 7.46e-8 m³) with the first material of Gerhardt &
-/// Palo 2016, Table 2 (H_c 1.59 A/m, B_r 0.35 T, B_s 0.73 T): two along body x, two along body y; in a
-/// set of Capacity rods (at least 4).
-template <typename T, int Capacity = 8> HysteresisRods<T, Capacity> bench_rods() {
+/// Palo 2016, Table 2 (H_c 1.59 A/m, B_r 0.35 T, B_s 0.73 T): two along body x, two along body y, or
+/// (distinct) along x, y, z and (1, 1, 1); in a set of Capacity rods (at least 4).
+template <typename T, int Capacity = 8> HysteresisRods<T, Capacity> bench_rods(PassiveMix mix) {
   static_assert(Capacity >= 4, "the bench flies four rods");
   HysteresisRods<T, Capacity> r;
   r.enabled = true;
   r.count = 4;
   for (int i = 0; i < 4; ++i) {
     HysteresisRod<T>& rod = r.rods[i];
-    rod.axis_B = i < 2 ? Vec3<T>(T(1), T(0), T(0)) : Vec3<T>(T(0), T(1), T(0));
+    if (mix == PassiveMix::rods4_distinct) {
+      rod.axis_B = i < 3 ? Vec3<T>(T(i == 0), T(i == 1), T(i == 2)) : Vec3<T>(T(1), T(1), T(1));
+    } else {
+      rod.axis_B = i < 2 ? Vec3<T>(T(1), T(0), T(0)) : Vec3<T>(T(0), T(1), T(0));
+    }
     rod.volume = T(7.46e-8);
     rod.coercivity = T(1.59);
     rod.remanence = T(0.35);

@@ -221,3 +221,65 @@ TEST(PassiveMagnetic, InvalidRodsOrEddyTensorsAreRejectedAndChangeNothing) {
   CHECK(sim.state() == before);
   LONGS_EQUAL(3u, sim.ticks());
 }
+
+// Rods with the same axis, loop and initial flux density follow one B(t) and are evaluated once for the
+// group (torques/hysteresis_rods.hpp). Physically two such rods are one rod of their total volume: a
+// tumbling body turns the same with either, and both rods of the pair keep the single rod's state.
+TEST(PassiveMagnetic, TwoIdenticalRodsActAsOneRodOfTheirTotalVolume) {
+  const attsim::SimulatorParams<double> p =
+      held_field(Vec3<double>(0.01, 0.012, 0.02), Vec3<double>(0.4, 0.9, 2.0), 0.002);
+  Rods pair = rods_along({Vec3<double>(0, 1, 0), Vec3<double>(1, 0, 0), Vec3<double>(0, 1, 0)});
+  pair.rods[2].volume = 3e-7;  // volumes may differ: the pair carries 8e-7 m³ along y
+  Rods single = rods_along({Vec3<double>(0, 1, 0), Vec3<double>(1, 0, 0)});
+  single.rods[0].volume = 8e-7;
+  attsim::Simulator<double, Passive> a, b;
+  CHECK(a.init(p, pair) == Status::ok);
+  CHECK(b.init(p, single) == Status::ok);
+  CHECK(a.step(20000) == Status::ok);  // 40 s, about 13 turns
+  CHECK(b.step(20000) == Status::ok);
+  const double* Ba = a.state_of<Rods>();
+  const double* Bb = b.state_of<Rods>();
+  DOUBLES_EQUAL(Ba[0], Ba[2], 0.0);
+  DOUBLES_EQUAL(Bb[0], Ba[0], 1e-9 * 0.73);
+  DOUBLES_EQUAL(Bb[1], Ba[1], 1e-9 * 0.73);
+  // The rods' torque matters here: the body's rate has moved by far more than the tolerance.
+  CHECK((a.omega_BN_B() - p.omega_BN_B).norm() > 1e-3);
+  CHECK((a.omega_BN_B() - b.omega_BN_B()).norm() < 1e-10);
+  CHECK((a.q_OB() - b.q_OB()).norm() < 1e-10);
+}
+
+// Rods that differ in their start, their loop or their axis follow their own B(t): the same rods given
+// in the other order turn the body the same, and each keeps its own state (a set that evaluated such
+// rods as one group would take the first rod's start or loop for both, and the order would matter).
+TEST(PassiveMagnetic, RodsThatDifferInStartLoopOrAxisEachFollowTheirOwnLoop) {
+  const attsim::SimulatorParams<double> p =
+      held_field(Vec3<double>(0.01, 0.012, 0.02), Vec3<double>(0.4, 0.9, 2.0), 0.002);
+  for (int variant = 0; variant < 3; ++variant) {
+    Rods forward = rods_along({Vec3<double>(0, 1, 0), Vec3<double>(0, 1, 0)});
+    attsim::HysteresisRod<double>& second = forward.rods[1];
+    if (variant == 0) {
+      forward.rods[0].has_initial_flux_density = second.has_initial_flux_density = true;
+      forward.rods[0].initial_flux_density = 0.3;
+      second.initial_flux_density = -0.3;
+    } else if (variant == 1) {
+      second.coercivity = 3.0;
+    } else {
+      second.axis_B = Vec3<double>(0, -1, 0);
+    }
+    Rods reversed = forward;
+    reversed.rods[0] = forward.rods[1];
+    reversed.rods[1] = forward.rods[0];
+    attsim::Simulator<double, Passive> a, b;
+    CHECK(a.init(p, forward) == Status::ok);
+    CHECK(b.init(p, reversed) == Status::ok);
+    const double* Ba = a.state_of<Rods>();
+    const double* Bb = b.state_of<Rods>();
+    CHECK(a.step(50) == Status::ok);  // before the two loops forget different starts (variant 0)
+    CHECK(std::fabs(Ba[0] - Ba[1]) > 1e-3);
+    CHECK(a.step(19950) == Status::ok);
+    CHECK(b.step(20000) == Status::ok);
+    DOUBLES_EQUAL(Ba[0], Bb[1], 1e-9);
+    DOUBLES_EQUAL(Ba[1], Bb[0], 1e-9);
+    CHECK((a.omega_BN_B() - b.omega_BN_B()).norm() < 1e-10);
+  }
+}

@@ -17,6 +17,8 @@
 // ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep |ΔH| per step well below
 // H_c (max_step_ratio()).
 // B stays strictly inside (−B_s, B_s): after each step constrain() holds it at ±(1 − 4ε) B_s and says so.
+// Rods with the same axis, loop and initial flux density (a redundant pair along one axis) follow one
+// B(t): the state equation is evaluated once per such group, the moment with the group's total volume.
 #pragma once
 
 #include <cmath>
@@ -76,7 +78,7 @@ template <typename T> struct HysteresisRod {
 /// What one rod's state equation and torque use at every stage, derived once from its parameters.
 template <typename T> struct HysteresisRodCoefficients {
   Vec3<T> h_B = Vec3<T>::Zero();  //!< [A/(m T)] ê/μ0: H = h_B · B_B
-  T volume = T(0);                //!< [m^3] V: m = B V h_B
+  T volume = T(0);                //!< [m^3] V of the rods evaluated here (HysteresisRods::group_of): m = B V h_B
   T coercivity = T(0);            //!< [A/m] H_c
   T inv_shape = T(0);             //!< [A/m] 1/p
   T gain = T(0);                  //!< [T m^3/A^3] (2 p B_s/π)/(4 H_c²)
@@ -88,10 +90,10 @@ template <typename T> struct HysteresisRodCoefficients {
     HysteresisRodCoefficients k;
     const T p = r.shape();
     k.h_B = r.axis_B / (r.axis_B.norm() * Constants<T>::vacuum_permeability);
-    k.volume = r.volume;
     k.coercivity = r.coercivity;
     k.inv_shape = T(1) / p;
     k.gain = T(2) * p * r.saturation / Constants<T>::pi / (T(4) * r.coercivity * r.coercivity);
+    k.volume = r.volume;
     k.angle_scale = Constants<T>::pi / (T(2) * r.saturation);
     k.saturation = r.saturation;
     k.hold = (T(1) - T(4) * Eigen::NumTraits<T>::epsilon()) * r.saturation;
@@ -101,8 +103,8 @@ template <typename T> struct HysteresisRodCoefficients {
   /// B held in [−B_s, B_s] [T]: what a stage of a step too coarse for the rod, which can overshoot B_s,
   /// evaluates (the rate and the moment then stay bounded, and the step's result finite for constrain()).
   ATTSIM_ALWAYS_INLINE T stage_flux_density(T B) const noexcept {
-    const T b = B > saturation ? saturation : B;
-    return b < -saturation ? -saturation : b;
+    if (!(std::fabs(B) > saturation)) return B;  // also a NaN, which the step then rejects
+    return B > T(0) ? saturation : -saturation;
   }
 
   /// dB/dt [T/s] at flux density B [T] (|B| <= B_s), field H [A/m] and its rate Ḣ [A/(m s)] (the state
@@ -133,10 +135,36 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
   /// Derived per-rod coefficients (prepare() fills them from rods; Simulator::init calls it).
   HysteresisRodCoefficients<T> coefficients[static_cast<std::size_t>(Capacity)] = {};
 
-  /// Fills the coefficients from valid rods (validate() first).
+  /// Rods with the same unit axis, the same loop and the same initial flux density follow the same B(t)
+  /// (their state equations and initial values are the same), whatever their volumes. Such a group is
+  /// evaluated once, at its first rod, whose coefficients carry the group's total volume; the group's
+  /// other rods carry none and take that rod's rate, so their states stay equal to its state.
+  std::uint8_t group_of[static_cast<std::size_t>(Capacity)] = {};  //!< [-] first rod of each rod's group
+
+  /// Fills the coefficients and the groups from valid rods (validate() first).
   void prepare() noexcept {
-    for (int i = 0; i < Capacity; ++i)
+    for (int i = 0; i < Capacity; ++i) {
       coefficients[i] = i < count ? HysteresisRodCoefficients<T>::from(rods[i]) : HysteresisRodCoefficients<T>{};
+      group_of[i] = static_cast<std::uint8_t>(i);
+    }
+    for (int i = 1; i < count; ++i) {
+      int first = 0;
+      while (first < i && !(group_of[first] == first && same_flux_density(first, i))) ++first;
+      if (first == i) continue;
+      group_of[i] = static_cast<std::uint8_t>(first);
+      coefficients[first].volume += coefficients[i].volume;
+      coefficients[i].volume = T(0);
+    }
+  }
+
+  /// True when rods i and j (prepared) follow the same B(t): the same h_B, loop and initial flux density.
+  bool same_flux_density(int i, int j) const noexcept {
+    const HysteresisRod<T>& a = rods[i];
+    const HysteresisRod<T>& b = rods[j];
+    const bool same_start = a.has_initial_flux_density == b.has_initial_flux_density &&
+                            (!a.has_initial_flux_density || a.initial_flux_density == b.initial_flux_density);
+    return same_start && coefficients[i].h_B == coefficients[j].h_B && a.coercivity == b.coercivity &&
+           a.remanence == b.remanence && a.saturation == b.saturation;
   }
 
   /// (Σ m_i) × B_B [N m] with m_i = (B_i V_i/μ0) ê_i, and dB_i/dt into dB [T/s] (zero past count).
@@ -151,11 +179,15 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
     T m0 = T(0), m1 = T(0), m2 = T(0);  // [A m^2] total moment of the rods
     for (int i = 0; i < n; ++i) {
       const HysteresisRodCoefficients<T>& k = coefficients[i];
+      if (k.volume == T(0)) {  // not the first of its group (a rod's own volume is positive)
+        dB[i] = dB[group_of[i]];
+        continue;
+      }
       const T hx = k.h_B(0), hy = k.h_B(1), hz = k.h_B(2);
       const T Bi = k.stage_flux_density(B[i]);
       const T H = hx * b0 + hy * b1 + hz * b2;
       const T H_dot = hx * d0 + hy * d1 + hz * d2;
-      const T s = Bi * k.volume;  // m_i = s h_B
+      const T s = Bi * k.volume;  // the group's moment is s h_B
       m0 += s * hx;
       m1 += s * hy;
       m2 += s * hz;
@@ -187,11 +219,8 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
     std::uint32_t held = 0;
     for (int i = 0; i < count; ++i) {
       const T hold = coefficients[i].hold;
-      if (B[i] > hold) {
-        B[i] = hold;
-        held |= 1u << i;
-      } else if (B[i] < -hold) {
-        B[i] = -hold;
+      if (std::fabs(B[i]) > hold) {
+        B[i] = B[i] > T(0) ? hold : -hold;
         held |= 1u << i;
       }
     }
@@ -211,10 +240,13 @@ template <typename T, int Capacity = 8> struct HysteresisRods {
   Status validate() const noexcept {
     detail::link_passive_status_names();  // this program reports the rods' statuses by name
     if (count < 0 || count > Capacity) return Status::too_many_rods;
+    T total_volume = T(0);  // [m^3] what a group of all the rods would carry into its moment
     for (int i = 0; i < count; ++i) {
       const Status s = rods[i].validate();
       if (s != Status::ok) return s;
+      total_volume += rods[i].volume;
     }
+    if (!is_finite(total_volume / Constants<T>::vacuum_permeability)) return Status::non_finite_parameter;
     return Status::ok;
   }
 };
