@@ -61,8 +61,8 @@ cross: deps
 # Performance (docs/performance.md; not part of make test): host benchmarks (attsim, Boost.Odeint, plain),
 # the flop count, instructions per step on Cortex-M4F/M7 under qemu, the work-precision table; writes
 # out/bench.json and prints the tables. `make bench-check` (in make test) builds the same programs and
-# runs what has a pass/fail answer without timing anything: the three implementations must agree, and
-# the flop counter must run.
+# runs what has a pass/fail answer without timing anything: the three implementations must agree, the
+# flop counter must run, and the M4F image must keep its instruction budgets (instruction_budgets.py).
 .PHONY: bench bench-build bench-check
 bench: bench-build                # the campaign bench and the IGRF step image build here only (not in make test)
 	cmake --build build/host -j $(JOBS) --target attsim_bench_campaign attsim
@@ -74,6 +74,7 @@ bench: bench-build                # the campaign bench and the IGRF step image b
 bench-check: bench-build
 	./build/host/host/bench/attsim_bench_step --benchmark_filter='^$$'
 	./build/host/host/bench/attsim_bench_flops > /dev/null
+	/usr/bin/python3 host/bench/instruction_budgets.py
 
 # The host programs of the bench build in the host tree (same flags), so make test compiles them once.
 bench-build: deps
