@@ -138,6 +138,24 @@ TEST(HysteresisRodValidation, TheSetChecksItsCountAndEveryRodInUse) {
   CHECK(set.validate() == Status::ok);  // rods[1] is not in use
 }
 
+// Identical rods are evaluated as one of their total volume: a total whose moment would overflow the
+// scalar is refused, though each rod alone is valid.
+TEST(HysteresisRodValidation, RodsWhoseTotalVolumeOverflowsTheScalarAreRefused) {
+  HysteresisRods<float, 2> set;
+  set.count = 2;
+  for (HysteresisRod<float>& r : set.rods) {
+    r.axis_B = Vec3<float>(1.0f, 0.0f, 0.0f);
+    r.coercivity = 1.59f;
+    r.remanence = 0.35f;
+    r.saturation = 0.73f;
+    r.volume = 0.6f * std::numeric_limits<float>::max() * attsim::Constants<float>::vacuum_permeability;
+    CHECK(r.validate() == Status::ok);
+  }
+  CHECK(set.validate() == Status::non_finite_parameter);
+  set.count = 1;
+  CHECK(set.validate() == Status::ok);
+}
+
 TEST(HysteresisRodValidation, ConstrainHoldsTheFluxDensityStrictlyInsideSaturationAndSaysWhich) {
   HysteresisRods<double, 3> set;
   set.count = 3;

@@ -90,10 +90,10 @@ template <typename T> struct HysteresisRodCoefficients {
     HysteresisRodCoefficients k;
     const T p = r.shape();
     k.h_B = r.axis_B / (r.axis_B.norm() * Constants<T>::vacuum_permeability);
+    k.volume = r.volume;
     k.coercivity = r.coercivity;
     k.inv_shape = T(1) / p;
     k.gain = T(2) * p * r.saturation / Constants<T>::pi / (T(4) * r.coercivity * r.coercivity);
-    k.volume = r.volume;
     k.angle_scale = Constants<T>::pi / (T(2) * r.saturation);
     k.saturation = r.saturation;
     k.hold = (T(1) - T(4) * Eigen::NumTraits<T>::epsilon()) * r.saturation;
