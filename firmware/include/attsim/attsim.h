@@ -113,7 +113,9 @@ ATTSIM_DECLARE_C_API(d, double, 80)
 
 /* The passive-magnetic set: the standard torques, hysteresis rods (flux densities integrated with the
    attitude) and eddy-current damping (docs/model.md, docs/integration.md). Its own parameter, storage
-   and telemetry types; the functions mirror the standard ones with the prefix attsim_passive_. */
+   and telemetry types; the functions mirror the standard ones with the prefix attsim_passive_. Rods
+   with the same axis, loop and initial flux density share one evaluation at each RK stage (a redundant
+   pair costs one rod; docs/performance.md). */
 #define ATTSIM_ROD_CAPACITY 8 /* most rods of a passive simulator */
 
 #define ATTSIM_DECLARE_PASSIVE_C_API(S, T, STORAGE_WORDS)                                              \
