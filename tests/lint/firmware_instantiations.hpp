@@ -23,6 +23,7 @@ namespace attsim {
   template struct HysteresisRods<T>;                                                                      \
   template struct EddyCurrentDamping<T>;                                                                  \
   template void sin_cos_quarter_wave<T>(T, T&, T&) noexcept;                                              \
+  template Vec3<T> mat3_times<T>(const Mat3<T>&, const Vec3<T>&) noexcept;                                \
   template class Rk4<StateVector<T>>;                                                                     \
   template T unit_norm_deviation<T>(const T*, const T*) noexcept;                                         \
   template void compensated_unit_norm<T>(const T*, T*) noexcept;                                          \

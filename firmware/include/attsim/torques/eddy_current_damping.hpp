@@ -14,6 +14,7 @@
 #include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
+#include "attsim/math/mat3_times.hpp"
 
 namespace attsim {
 
@@ -25,12 +26,9 @@ template <typename T> struct EddyCurrentDamping {
   static constexpr bool needs_rates = true;    //!< reads dB_B/dt
   static constexpr bool conservative = false;  //!< dissipates kinetic energy
 
-  /// B_B × (M dB_B/dt) [N m], the product written out (as in induced_magnetization.hpp).
+  /// B_B × (M dB_B/dt) [N m].
   ATTSIM_ALWAYS_INLINE Vec3<T> torque(const RateContext<T>& c) const noexcept {
-    const T d0 = c.dB_B_dt(0), d1 = c.dB_B_dt(1), d2 = c.dB_B_dt(2);
-    const Vec3<T> i(M(0, 0) * d0 + M(0, 1) * d1 + M(0, 2) * d2, M(1, 0) * d0 + M(1, 1) * d1 + M(1, 2) * d2,
-                    M(2, 0) * d0 + M(2, 1) * d1 + M(2, 2) * d2);
-    return c.B_B.cross(i);
+    return c.B_B.cross(mat3_times(M, c.dB_B_dt));
   }
 
   /// Sets M = m I, m [S m^4] (enables nothing).

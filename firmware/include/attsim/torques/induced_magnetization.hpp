@@ -13,6 +13,7 @@
 #include "attsim/core/inline.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/dynamics/torque_context.hpp"
+#include "attsim/math/mat3_times.hpp"
 
 namespace attsim {
 
@@ -20,13 +21,9 @@ template <typename T> struct InducedMagnetization {
   bool enabled = false;             //!< include this torque
   Mat3<T> K = Mat3<T>::Zero();      //!< [A m^2 / T] susceptibility tensor, body axes, symmetric
 
-  /// (K B_B) × B_B [N m], the product written out: as an Eigen product GCC may call it out of line,
-  /// which puts the field through memory at every stage (docs/performance.md).
+  /// (K B_B) × B_B [N m].
   ATTSIM_ALWAYS_INLINE Vec3<T> torque(const TorqueContext<T>& c) const noexcept {
-    const T b0 = c.B_B(0), b1 = c.B_B(1), b2 = c.B_B(2);
-    const Vec3<T> m(K(0, 0) * b0 + K(0, 1) * b1 + K(0, 2) * b2, K(1, 0) * b0 + K(1, 1) * b1 + K(1, 2) * b2,
-                    K(2, 0) * b0 + K(2, 1) * b1 + K(2, 2) * b2);
-    return m.cross(c.B_B);
+    return mat3_times(K, c.B_B).cross(c.B_B);
   }
 
   T potential(const TorqueContext<T>& c) const noexcept { return T(-0.5) * c.B_B.dot(K * c.B_B); }
