@@ -18,8 +18,8 @@ from bench_report import M4F_IGRF13_FIELD_GOAL, target_counts  # noqa: E402
 # ("field") in the M4F float image (host/bench/bench_cases.hpp, host/bench/target/bench_image.cpp).
 BUDGETS = [
     ("step", "all", 1300, 1300, "all four torques, the compensated update included"),
-    ("step", "rods4", 2650, 2000, "all four torques and four hysteresis rods in two identical pairs"),
-    ("step", "rods4_distinct", 3130, 2000, "all four torques and four hysteresis rods on four axes"),
+    ("step", "rods4", 2580, 2000, "all four torques and four hysteresis rods in two identical pairs"),
+    ("step", "rods4_distinct", 2970, 2000, "all four torques and four hysteresis rods on four axes"),
     ("field", "igrf13", M4F_IGRF13_FIELD_GOAL, M4F_IGRF13_FIELD_GOAL, "one IGRF-14 evaluation at degree 13"),
 ]
 

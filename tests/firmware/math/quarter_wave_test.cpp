@@ -1,5 +1,5 @@
-// quarter_wave_test.cpp — the truncated series against the C library's sin and cos on [0, π/2] (odd and
-// even, so this covers [−π/2, π/2]): within 4 ε of the scalar, absolute and relative to sin w.
+// quarter_wave_test.cpp — the polynomials against the C library's sin and cos on [0, π/2] (odd and even,
+// so this covers [−π/2, π/2]): within 4 ε of the scalar, absolute and relative to sin w.
 #include <cmath>
 
 #include "attsim/math/quarter_wave.hpp"
@@ -8,7 +8,7 @@
 
 TEST_GROUP(QuarterWave){};
 
-TEST(QuarterWave, DoubleSeriesAgreeWithTheLibraryToAFewUlps) {
+TEST(QuarterWave, DoublePolynomialsAgreeWithTheLibraryToAFewUlps) {
   for (int i = 0; i <= 1000; ++i) {
     const double w = M_PI / 2 * i / 1000.0;
     double s = 0, c = 0;
@@ -19,7 +19,7 @@ TEST(QuarterWave, DoubleSeriesAgreeWithTheLibraryToAFewUlps) {
   }
 }
 
-TEST(QuarterWave, FloatSeriesAgreeWithTheLibraryToAFewUlps) {
+TEST(QuarterWave, FloatPolynomialsAgreeWithTheLibraryToAFewUlps) {
   for (int i = 0; i <= 1000; ++i) {
     const float w = static_cast<float>(M_PI / 2 * i / 1000.0);
     float s = 0, c = 0;

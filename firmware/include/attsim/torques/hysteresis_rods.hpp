@@ -12,7 +12,7 @@
 // Evaluation: with u = π B/(2 B_s) in (−π/2, π/2), cos²u (H − H_opp)² = (H_rev cos u − sin u/p)² with
 // H_rev = H + sgn(Ḣ) H_c, so
 //   dB/dt = (2 p B_s/π)/(4 H_c²) · (H_rev cos u − sin u/p)² · Ḣ,
-// with sin u and cos u from their series (math/quarter_wave.hpp): no division and no library call per
+// with sin u and cos u from polynomials in u² (math/quarter_wave.hpp): no division and no library call per
 // stage; a stage that overshoots B_s is evaluated at ±B_s (bounded rate and moment). Near |B| = B_s the term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
 // ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep |ΔH| per step well below
 // H_c (max_step_ratio()).
