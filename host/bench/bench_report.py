@@ -8,8 +8,9 @@ Steps, each from the build directories make bench prepares:
   2. flops: attsim_bench_flops (the counted operations of one step) and the machine's scalar throughput
      (the scalar/flops benchmark), hence the flop floor [ns] and how far the step is from it;
   3. targets: each bare-metal image under qemu-system-arm with the TCG plugin; instructions per step
-     and per right-hand side, per torque set, and per IGRF-14 field evaluation at degrees 4, 8, 13
-     (deterministic: the same on every run);
+     and per right-hand side, per torque set (the standard four and the passive-magnetic cases with four
+     hysteresis rods), and per IGRF-14 field evaluation at degrees 4, 8, 13 (deterministic: the same on
+     every run);
   4. work-precision: attsim_bench_work_precision, with the cost of each row from 1 and 3.
 Prints the tables and writes one JSON object. Times are CPU times (the machine may be shared);
 instruction counts do not depend on the load at all.
@@ -363,6 +364,12 @@ def main():
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
            for c in cases])
+    passive = ["rods4", "rods4_eddy", "rods4_inclined", "rods4_distinct"]
+    table("passive-magnetic set, four hysteresis rods (rod capacity 8): instructions per RK4 step (per right-hand "
+          "side), qemu TCG plugin; host ns per step (median CPU)",
+          ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS] + ["host double ns", "host float ns"],
+          [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
+           + [f"{ns[f'{s}_{c}']:.1f}" for s in ("double", "float")] for c in passive])
     print("targets: Cortex-M4F float, one RK4 step in IGRF-14 of degree 13 (all_inclined_igrf13, its own image): "
           f"{insns['cortex-m4f_float_all_inclined_igrf13']:.0f} instructions; host (median CPU ns): "
           f"double {ns['double_all_inclined_igrf13']:.0f}, float {ns['float_all_inclined_igrf13']:.0f}\n")

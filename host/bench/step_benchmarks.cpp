@@ -8,7 +8,8 @@
 // (throughput and latency: see those functions). A scalar-throughput probe (scalar/flops) gives the machine's
 // rate of independent scalar multiply-adds, the denominator of the flop floor (docs/performance.md).
 // field/<scalar>/igrf<N> times one IGRF-14 evaluation B_E(r_E) at degree N (docs/field.md), at points
-// taken in turn from a fixed set; attsim/<scalar>/all_inclined_igrf13 one step in IGRF-14 of degree 13.
+// taken in turn from a fixed set; attsim/<scalar>/all_inclined_igrf13 one step in IGRF-14 of degree 13;
+// attsim/<scalar>/rods4… one step of the passive-magnetic cases (four hysteresis rods; bench_cases.hpp).
 // Run by host/bench/bench_report.py (make bench) with repetitions; any Google Benchmark flag works.
 #include <cmath>
 #include <cstdio>
@@ -190,6 +191,23 @@ template <typename T> void attsim_igrf_case(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// One RK4 step per iteration of a passive-magnetic case (four hysteresis rods, PassiveMagneticModels with
+/// the C API's rod capacity of 8): the target images' cases of the same names.
+template <typename T> void attsim_passive_case(benchmark::State& state, attsim::host::bench::PassiveMix mix) {
+  namespace b = attsim::host::bench;
+  attsim::Simulator<T, attsim::PassiveMagneticModels<T, 8>> sim;
+  if (sim.init(b::passive_params<T>(mix), b::bench_rods<T, 8>(mix), b::bench_eddy<T>(mix)) != attsim::Status::ok) {
+    state.SkipWithError("passive simulator refused its parameters");
+    return;
+  }
+  for (auto _ : state) {
+    sim.step(1);
+    benchmark::DoNotOptimize(sim.state());
+  }
+  if (sim.faulted()) state.SkipWithError("a passive step failed");
+  state.SetItemsProcessed(state.iterations());
+}
+
 template <typename T> void register_all(const char* scalar) {
   for (TorqueMix mix : {TorqueMix::gg, TorqueMix::all, TorqueMix::all_inclined}) {
     const std::string suffix = std::string("/") + scalar + "/" + attsim::host::bench::mix_name(mix);
@@ -205,6 +223,11 @@ template <typename T> void register_all(const char* scalar) {
   benchmark::RegisterBenchmark((field + "8").c_str(), igrf_field<T, 8>);
   benchmark::RegisterBenchmark((field + "13").c_str(), igrf_field<T, 13>);
   benchmark::RegisterBenchmark((std::string("attsim/") + scalar + "/all_inclined_igrf13").c_str(), attsim_igrf_case<T>);
+  using attsim::host::bench::PassiveMix;
+  for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined, PassiveMix::rods4_distinct}) {
+    const std::string name = std::string("attsim/") + scalar + "/" + attsim::host::bench::passive_mix_name(mix);
+    benchmark::RegisterBenchmark(name.c_str(), attsim_passive_case<T>, mix);
+  }
 }
 
 }  // namespace
