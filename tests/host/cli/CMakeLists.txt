@@ -149,6 +149,21 @@ foreach(f IN LISTS example_scenarios)
   get_filename_component(stem ${f} NAME_WE)
   attsim_cli_case(example_${stem}_loads ARGS scenario --check ${f} OPTIONS -DSTDOUT_FILE=${work}/examples/${stem}.toml)
 endforeach()
+# Every example campaign (a file of host/examples/campaign with a [campaign] table) runs its first run: its
+# base scenario, its dispersions and run 0 to its settle time or its duration. Left out:
+# csswe_igrf_campaign.toml, whose run costs up to 40 s; its dispersions are csswe_campaign.toml's and its base
+# scenario loads above.
+file(GLOB example_campaigns ${PROJECT_SOURCE_DIR}/host/examples/campaign/*.toml)
+foreach(f IN LISTS example_campaigns)
+  get_filename_component(stem ${f} NAME_WE)
+  file(STRINGS ${f} campaign_table REGEX "^\\[campaign\\]")
+  if(NOT campaign_table OR stem STREQUAL "csswe_igrf_campaign")
+    continue()
+  endif()
+  attsim_cli_case(example_campaign_${stem}_runs ARGS campaign ${f} --runs 0:1 --threads 1 -q --no-plot
+    -o ${work}/campaigns/${stem}/out
+    OPTIONS "-DSTDOUT_MATCH=1 of [0-9]+ runs recorded \\(0 not ok\\)" -DCLEAN_DIR=${work}/campaigns/${stem})
+endforeach()
 # The printed scenario with rods loads back and prints identically.
 attsim_cli_case(print_rods ARGS scenario --check ${PROJECT_SOURCE_DIR}/host/examples/csswe.toml
   OPTIONS -DSTDOUT_FILE=${work}/csswe.toml "-DSTDOUT_MATCH=\\[\\[torques\\.hysteresis_rod\\]\\]")
