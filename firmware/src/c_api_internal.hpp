@@ -128,6 +128,7 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   if (s != Status::ok) return to_c(s);
   s = attsim::validate(p);  // validated before the storage is touched, so a rejected init keeps it
   if (s != Status::ok) return to_c(s);
+  // cppcheck-suppress legacyUninitvar ; `out` is the placement new's result, initialised by it
   Slot<T>* out = new (&storage->opaque) Slot<T>{};
   out->sim.init(p);  // cannot fail: p is valid
   out->where = address_tag(storage);

@@ -126,12 +126,12 @@ std::optional<DispersionPlan> DispersionPlan::make(const CampaignSpec& spec, con
     error = r.error.empty() ? spec.scenario_path + ": TOML syntax error: " + std::string(e.description()) : r.error;
     return std::nullopt;
   }
-  host::LoadResult base = host::load_scenario_table(plan.base_table_, spec.scenario_path);
-  if (!base.ok()) {
-    error = base.error;
+  host::LoadResult loaded = host::load_scenario_table(plan.base_table_, spec.scenario_path);
+  if (!loaded.ok()) {
+    error = loaded.error;
     return std::nullopt;
   }
-  plan.base_ = *base.scenario;
+  plan.base_ = *loaded.scenario;
   for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
     const Dispersion& d = spec.dispersions[i];
     auto fail = [&](const std::string& what) {

@@ -20,15 +20,19 @@ std::string quoted(const std::string& s) {
   return q + "\"";
 }
 
+/// "index,status,<drawn columns>,<metrics>,detail".
+std::string header_line(const std::vector<std::string>& drawn_columns, const std::vector<Metric>& metrics) {
+  std::string h = "index,status";
+  for (const std::string& c : drawn_columns) h += "," + c;
+  for (Metric m : metrics) h += std::string(",") + metric_name(m);
+  return h + ",detail";
+}
+
 }  // namespace
 
 SummaryTable::SummaryTable(std::vector<std::string> drawn_columns, std::vector<Metric> metrics)
-    : drawn_columns_(std::move(drawn_columns)), metrics_(std::move(metrics)) {
-  header_ = "index,status";
-  for (const std::string& c : drawn_columns_) header_ += "," + c;
-  for (Metric m : metrics_) header_ += std::string(",") + metric_name(m);
-  header_ += ",detail";
-}
+    : drawn_columns_(std::move(drawn_columns)), metrics_(std::move(metrics)),
+      header_(header_line(drawn_columns_, metrics_)) {}
 
 std::string SummaryTable::row(std::uint64_t index, const RunOutcome& out, const std::vector<double>& drawn) const {
   std::string r = std::to_string(index) + "," + run_status_name(out.status);

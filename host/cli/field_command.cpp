@@ -33,12 +33,12 @@ template <int N> Vec3<double> field_at(double year, const Vec3<double>& r_E) {
   return model.earth_fixed(r_E);
 }
 
-template <int... N>
-Vec3<double> field_of_degree(int degree, double year, const Vec3<double>& r_E, std::integer_sequence<int, N...>) {
-  Vec3<double> b = Vec3<double>::Zero();
-  const bool found = ((degree == N + 1 ? (b = field_at<N + 1>(year, r_E), true) : false) || ...);
-  static_cast<void>(found);  // the caller has checked the degree
-  return b;
+/// The field of the model of degree `degree`, one of 1..N (the caller has checked it).
+template <int N> Vec3<double> field_of_degree(int degree, double year, const Vec3<double>& r_E) {
+  if constexpr (N > 1) {
+    if (degree < N) return field_of_degree<N - 1>(degree, year, r_E);
+  }
+  return field_at<N>(year, r_E);
 }
 
 }  // namespace
@@ -62,7 +62,7 @@ void run_field(const FieldOptions& o) {
                 Vec3<double>(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat))
           : host::geodetic_to_earth_fixed(lat, lon, o.alt_m);
   const Vec3<double> b_nT =
-      1e9 * field_of_degree(o.degree, year, r_E, std::make_integer_sequence<int, igrf14::max_degree>{});
+      1e9 * field_of_degree<igrf14::max_degree>(o.degree, year, r_E);
   const host::NedAxes ned = host::ned_axes(lat, lon);
   const double north = b_nT.dot(ned.north), east = b_nT.dot(ned.east), down = b_nT.dot(ned.down);
   const double total = b_nT.norm();

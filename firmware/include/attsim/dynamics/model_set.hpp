@@ -197,7 +197,9 @@ template <typename T, typename... Models> struct ModelSet {
     }
   }
   template <std::size_t... I> std::uint32_t constrain_each(T* s, std::index_sequence<I...>) const noexcept {
-    return (0u | ... | constrain_one<I>(s));
+    std::uint32_t held = 0u;
+    ((held |= constrain_one<I>(s)), ...);
+    return held;
   }
 };
 

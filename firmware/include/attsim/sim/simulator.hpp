@@ -262,7 +262,7 @@ class Simulator : private detail::HeldMask<(Models::state_size > 0)> {
   }
 
  private:
-  template <typename M> static constexpr int model_state_size_of() noexcept { return attsim::model_state_size<M>; }
+  template <typename M> static constexpr int model_state_size_of() noexcept { return detail::StateSizeOf<M>::value; }
 
   template <typename M> Status command(const Vec3<T>& v) noexcept {
     static_assert(Models::template contains<M>(), "the model set has no such command input (use ClosedLoopModels)");
