@@ -21,8 +21,8 @@
 
 namespace attsim::host::reference {
 
-/// μ0 [T m/A] = 4π·10⁻⁷ (the value the rods' parameters are defined with).
-template <typename Real> constexpr Real mu0() { return Real(4) * Real(3.14159265358979323846264338327950288L) * Real(1e-7L); }
+/// μ0 [T m/A]: the CODATA 2018 value, as the firmware's (4π·10⁻⁷ · (1 + 5.5·10⁻¹⁰)).
+template <typename Real> constexpr Real mu0() { return Real(1.25663706212e-6L); }
 
 /// One rod, in the reference's own units.
 template <typename Real> struct ReferenceRod {
