@@ -97,6 +97,21 @@ TEST(FieldLineRotation, ABodyTurningAboutTheFieldLineWithItsMagnetTiltedByTheClo
   }
 }
 
+TEST(FieldLineRotation, TheSameStartDoesNotStayWhenTheMagnetTorqueHasTheWrongSign) {
+  const double b = field_magnitude(fixed_field(0, Vec3<double>::Zero(), 0.01));
+  const double Omega = 0.03, theta = std::acos(kMagnet * b / (Omega * Omega * (kJ(1) - kJ(0))));
+  attsim::SimulatorParams<double> p = fixed_field(kPi / 2 - theta, Omega * Vec3<double>(std::cos(theta), std::sin(theta), 0), 0.01);
+  p.magnet.m_B = -p.magnet.m_B;  // −m × B: the magnet's torque with its sign flipped
+  attsim::Simulator<double> sim;
+  CHECK(sim.init(p) == Status::ok);
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {  // 2000 s
+    CHECK(sim.step(100) == Status::ok);
+    worst = std::fmax(worst, std::fabs(magnet_tilt(sim) - theta));
+  }
+  CHECK(worst > 0.05);
+}
+
 TEST(FieldLineRotation, AnotherTiltAtTheSameRateDoesNotStay) {
   const double b = field_magnitude(fixed_field(0, Vec3<double>::Zero(), 0.01));
   const double Omega = 0.03, theta = std::acos(kMagnet * b / (Omega * Omega * (kJ(1) - kJ(0)))) - 0.1;
