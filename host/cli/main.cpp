@@ -88,7 +88,7 @@ void add_verbs(CLI::App& app) {
                           run_settle, [](CLI::App& sub, SettleOptions& o) {
     sub.add_option("scenario", o.scenario, kScenarioHelp);
     sub.add_flag("--json", o.json, "Print one JSON object instead of the summary");
-    sub.add_option("-o,--output", o.png, "Plot to write (settle.csv goes beside it)")->capture_default_str();
+    sub.add_option("-o,--output", o.png, "Plot to write (NAME.png; the series goes to NAME.csv beside it)")->capture_default_str();
     add_no_plot(sub, o.plot, "Do not draw the plot");
     sub.add_flag("-q,--quiet", o.quiet, "No progress bar");
   });

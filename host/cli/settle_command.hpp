@@ -10,7 +10,7 @@ namespace attsim::cli {
 struct SettleOptions {
   std::string scenario;                 //!< file, or "" for the default
   bool json = false;                    //!< one JSON object on stdout
-  std::string png = "out/settle.png";   //!< plot path (settle.csv is written beside it)
+  std::string png = "out/settle.png";   //!< plot path NAME.png (the series goes to NAME.csv beside it)
   bool plot = true;                     //!< draw the plot
   bool quiet = false;                   //!< no progress bar
 };

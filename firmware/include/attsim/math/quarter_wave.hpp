@@ -4,8 +4,10 @@
 // (torques/hysteresis_rods.hpp): no argument reduction, no branch, no library call. With z = w²,
 // sin w = w S(z) and cos w = C(z), S and C the Chebyshev interpolants of sin(√z)/√z and cos(√z) on
 // [0, (π/2)²] (firmware/tools/quarter_wave_coefficients.py), with as many terms as the scalar's
-// resolution needs: for a 4-byte scalar 5 each (|sin w/w − S| <= 4.3e-9, |cos w − C| <= 4.7e-8, below
-// ε/2 = 6e-8), otherwise 9 (2.1e-19 and 3.9e-18, below the double's ε/2 = 1.1e-16).
+// resolution needs: for a 4-byte scalar 5 each, otherwise 9. With the coefficients as stored (rounded to
+// the scalar) and exact arithmetic, |sin w/w − S| and |cos w − C| are about 1e-8 and 6e-8 in float (ε/2 =
+// 6e-8), 2e-17 and 1e-16 in double (ε/2 = 1.1e-16); the evaluation's rounding adds a few ε (the test holds
+// the result within 4 ε of the C library).
 #pragma once
 
 #include <utility>
