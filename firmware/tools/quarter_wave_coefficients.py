@@ -8,7 +8,7 @@ each. S and C are the Chebyshev interpolants of sin(√z)/√z and cos(√z) on 
 40 digits): within a small factor of the best (minimax) polynomials of their degree, far closer than
 the Taylor polynomials of the same degree. Prints, per scalar, the coefficients as C++ double literals
 (17 significant digits) and the interpolants' largest error on the interval; the header's test
-(tests/firmware/math/quarter_wave_test.cpp) checks the evaluated series against the C library.
+(tests/firmware/math/quarter_wave_test.cpp) checks the evaluated polynomials against the C library.
 Needs python3-mpmath (Debian); the build does not run this file.
 """
 import argparse
