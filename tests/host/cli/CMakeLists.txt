@@ -151,7 +151,7 @@ foreach(f IN LISTS example_scenarios)
 endforeach()
 # Every example campaign (a file of host/examples/campaign with a [campaign] table) runs its first run: its
 # base scenario, its dispersions and run 0 to its settle time or its duration. Left out:
-# csswe_igrf_campaign.toml, whose run costs up to 40 s; its dispersions are csswe_campaign.toml's and its base
+# csswe_igrf_campaign.toml, whose run costs up to 26 s (more under the sanitizers); its dispersions are csswe_campaign.toml's and its base
 # scenario loads above.
 file(GLOB example_campaigns ${PROJECT_SOURCE_DIR}/host/examples/campaign/*.toml)
 foreach(f IN LISTS example_campaigns)
