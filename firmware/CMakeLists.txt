@@ -95,7 +95,8 @@ target_compile_options(attsim_firmware_headers INTERFACE $<TARGET_PROPERTY:attsi
 
 # attsim::firmware_closed_loop — the same C API over ClosedLoopModels: the standard torques plus the
 # command inputs attsim_set_command_dipole_* / _torque_* (docs/integration.md, closing a loop). Link one
-# of the two libraries, not both (they define the same C functions).
+# of the two libraries, not both (they define the same standard C functions; this one has no passive or
+# IGRF-14 API).
 add_library(attsim_firmware_closed_loop STATIC src/c_api.cpp src/status.cpp)
 add_library(attsim::firmware_closed_loop ALIAS attsim_firmware_closed_loop)
 set_target_properties(attsim_firmware_closed_loop PROPERTIES EXPORT_NAME firmware_closed_loop
@@ -108,6 +109,7 @@ target_link_libraries(attsim_firmware_closed_loop PUBLIC Eigen3::Eigen m)
 target_compile_definitions(attsim_firmware_closed_loop PRIVATE ${ATTSIM_FIRMWARE_DEFINITIONS} ATTSIM_C_API_CLOSED_LOOP)
 target_compile_options(attsim_firmware_closed_loop PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:${ATTSIM_WARNINGS} ${ATTSIM_EMBEDDED_FLAGS}>)
+target_compile_options(attsim_firmware_closed_loop PUBLIC $<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=${ATTSIM_FP_CONTRACT}>)
 
 install(TARGETS attsim_firmware attsim_firmware_closed_loop EXPORT attsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
