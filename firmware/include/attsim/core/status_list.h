@@ -46,8 +46,8 @@
   X(STEP_COUNT_TOO_LARGE, step_count_too_large,                                                            \
     "the steps requested exceed the per-call limit or the tick counter's range")                           \
   X(ENERGY_UNDEFINED, energy_undefined,                                                                    \
-    "the Jacobi integral is not defined here (an inclined orbit with magnetic torques, or a dissipative "   \
-    "model on)")                                                                                           \
+    "the Jacobi integral is not defined here (an inclined orbit with magnetic torques, or a "              \
+    "non-conservative model on)")                                                                          \
   X(EPOCH_OUT_OF_RANGE, epoch_out_of_range,                                                                \
     "the epoch is outside the field model's validity (IGRF-14: 1900.0 to 2030.0)")
 

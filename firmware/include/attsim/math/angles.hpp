@@ -2,7 +2,8 @@
 //
 // C_OB = R_Y(α) · R_Z(β) · R_X(γ) with active rotations about the orbital axes X (velocity),
 // Y (orbit normal), Z (radial, outward). Angles in radians; the order in Vec3 is (α, β, γ).
-// Ranges returned by angles_from_dcm: α, γ in (-π, π], β in [-π/2, π/2].
+// Ranges returned by angles_from_dcm: α, γ in [-π, π] (atan2's: −π where the sine's entry is −0), β in
+// [-π/2, π/2].
 // Gimbal lock: at |β| = π/2 (|a21| = 1) only α ± γ is defined; there γ = 0 is returned and α carries
 // the whole rotation, so dcm_from_angles(angles_from_dcm(C)) == C still holds.
 #pragma once
