@@ -17,6 +17,7 @@
 #include "attsim/equilibria/report.hpp"
 #include "attsim/equilibria/verification.hpp"
 #include "cli/cli_support.hpp"
+#include "cli/interrupt.hpp"
 
 namespace attsim::cli {
 namespace {
@@ -30,6 +31,10 @@ void run_equilibria(const EquilibriaOptions& o) {
   if (s.field.is_igrf())
     fail("equilibria", s.source + ": field.model = \"igrf\": relative equilibria need the aligned dipole, "
                                   "constant in the orbital frame (use field.model = \"dipole\")");
+  if (s.passive.any())
+    fail("equilibria", s.source + ": torques.hysteresis_rod / torques.eddy_current: relative equilibria are "
+                                  "those of the conservative torques; the rods and eddy currents dissipate "
+                                  "(remove them, or use attsim settle)");
   equilibria::FinderOptions fo;
   fo.starts = o.starts;
   fo.max_starts = std::max(fo.max_starts, 16 * o.starts);
@@ -40,6 +45,7 @@ void run_equilibria(const EquilibriaOptions& o) {
   } catch (const equilibria::EquilibriaError& e) {
     fail("equilibria", e.what());
   }
+  fail_if_interrupted("equilibria");
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<equilibria::VerifyResult> verify;
@@ -53,6 +59,7 @@ void run_equilibria(const EquilibriaOptions& o) {
       for (const auto& e : set.equilibria) {
         verify.push_back(equilibria::verify_equilibrium(s.params, e, vo));
         contradictions += verify.back().verdict == equilibria::VerifyVerdict::contradiction;
+        fail_if_interrupted("equilibria");
       }
     } catch (const equilibria::EquilibriaError& e) {
       fail("equilibria", e.what());

@@ -29,6 +29,8 @@ if(TARGET attsim)
                    "24 isolated relative equilibria" "-DREJECT=contradiction")
   attsim_cli_check(default_json "equilibria|--json" 0 "\"linear_stability\": \"stable\"")
   attsim_cli_check(inclined_magnet "equilibria|${scn}/inclined_with_magnet.toml" 1 "orbit.inclination = 51.6")
+  attsim_cli_check(rods_refused "equilibria|${PROJECT_SOURCE_DIR}/host/examples/csswe.toml" 1
+                   "torques.hysteresis_rod / torques.eddy_current: relative equilibria are those of the conservative")
   attsim_cli_check(map "map|--resolution|12|--no-plot|-o|${CMAKE_CURRENT_BINARY_DIR}/map_check.png" 0
                    "agree with paper 2's astroid regions: 144 of 144")
   attsim_cli_check(branches "branches|--m|2|--samples|48|--no-plot|-o|${CMAKE_CURRENT_BINARY_DIR}/branches_check.png" 0
