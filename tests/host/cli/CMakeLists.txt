@@ -150,9 +150,9 @@ foreach(f IN LISTS example_scenarios)
   attsim_cli_case(example_${stem}_loads ARGS scenario --check ${f} OPTIONS -DSTDOUT_FILE=${work}/examples/${stem}.toml)
 endforeach()
 # Every example campaign (a file of host/examples/campaign with a [campaign] table) runs its first run: its
-# base scenario, its dispersions and run 0 to its settle time or its duration. Left out:
-# csswe_igrf_campaign.toml, whose run costs up to 26 s (more under the sanitizers); its dispersions are csswe_campaign.toml's and its base
-# scenario loads above.
+# base scenario, its dispersions and run 0 to the end of its settle window or its duration. Left out:
+# csswe_igrf_campaign.toml, whose run costs up to 26 s (more under the sanitizers); its dispersions are
+# csswe_campaign.toml's and its base scenario loads above.
 file(GLOB example_campaigns ${PROJECT_SOURCE_DIR}/host/examples/campaign/*.toml)
 foreach(f IN LISTS example_campaigns)
   get_filename_component(stem ${f} NAME_WE)
