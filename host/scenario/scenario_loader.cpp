@@ -679,6 +679,35 @@ void check_run(const Context& ctx, const Scenario& sc) {
   whole_ratio(ctx, sc.run.duration, sc.run.output_every, sc.run.scalar, "run.duration", "duration / output_every");
 }
 
+/// The rods and the eddy tensor as a float run takes them: each number rounded to float (a volume finite in
+/// double can overflow there), then the firmware's checks.
+void validate_passive_in_float(const Context& ctx, const Scenario& sc) {
+  const auto fail = [&](const std::string& key, Status st, const std::string& what) {
+    ctx.fail_key(key, what + status_message(st) + " once rounded to float (" + status_name(st) + ")");
+  };
+  const HysteresisRods<float, kMaxRods> rods = rods_cast<float>(sc.passive.rods);
+  if (rods.enabled) {
+    for (int i = 0; i < rods.count; ++i) {
+      const HysteresisRod<float>& r = rods.rods[i];
+      const Status st = r.validate();
+      if (st == Status::ok) continue;
+      const bool moment = st == Status::non_finite_parameter &&
+                          !std::isfinite(r.volume / Constants<float>::vacuum_permeability);
+      fail(moment ? "torques.hysteresis_rod.volume" : rod_key_of(st, sc.passive.rods.rods[i]), st,
+           "rod " + std::to_string(i + 1) + ": ");
+    }
+    const Status st = rods.validate();  // the rods together (their total volume)
+    if (st != Status::ok) fail("torques.hysteresis_rod.volume", st, "the rods together: ");
+  }
+  const EddyCurrentDamping<float> eddy = eddy_cast<float>(sc.passive.eddy);
+  if (eddy.enabled) {
+    const Status st = eddy.validate();
+    const bool scalar = sc.form.eddy == EddyForm::coefficient;
+    if (st != Status::ok)
+      fail(scalar ? "torques.eddy_current.coefficient" : "torques.eddy_current.tensor", st, "");
+  }
+}
+
 void validate_with_firmware(const Context& ctx, const Scenario& sc) {
   const Status s = validate(sc.params);
   if (s != Status::ok) {
@@ -691,6 +720,7 @@ void validate_with_firmware(const Context& ctx, const Scenario& sc) {
       ctx.fail_key(key_of(sf, params_cast<double>(pf), sc.form),
                    std::string(status_message(sf)) + " once rounded to float (" + status_name(sf) + ")");
     }
+    validate_passive_in_float(ctx, sc);
   }
 }
 
