@@ -46,21 +46,21 @@ if(ATTSIM_CROSS_TARGET STREQUAL "cortex-m4f")
   set(ATTSIM_CROSS_FORBID_DOUBLE ON)
   # Every goal but text is met and enforced: state, the step's call-graph stack and the painted stack
   # (which includes libm's sinf/cosf frames on an inclined orbit). Text: the compensated state update,
-  # its norm check, the unit read-out of q and the correction to unit norm through the error term take
-  # the firmware to 8515 B (docs/integration.md, Findings 6), so the enforced budget is 8576 B, within
+  # its norm check, the unit read-out of q and the correction to unit norm through the error term took
+  # the firmware past the goal (8467 B now: docs/integration.md, Findings 6), so the enforced budget is 8576 B, within
   # the 512 B the product allows above the 8192 B goal.
   set(ATTSIM_CROSS_GOAL_float "text=8192;state=256;stack=512")
   set(ATTSIM_CROSS_BUDGET_float "text=8576;data=0;bss=0;state=256;stack=512")
   set(ATTSIM_CROSS_PAINTED_GOAL 512)
   set(ATTSIM_CROSS_PAINTED_LIMIT 512)
-  # The closed-loop configuration's own row (the standard models plus the two command inputs; 9372 B
-  # of text with the correction to unit norm through the error term).
+  # The closed-loop configuration's own row (the standard models plus the two command inputs; 9336 B
+  # of text now).
   set(ATTSIM_CROSS_CLOSED_LOOP ON)
   set(ATTSIM_CROSS_CLOSED_LOOP_BUDGET "text=9472;data=0;bss=0;state=288;stack=512")
   # The IGRF configuration (IGRF-14 to degree 13, C API): ~21 KiB of coefficient tables in flash.
   set(ATTSIM_CROSS_IGRF_BUDGET_float "text=24576;data=0;bss=0;state=1024;stack=512")
-  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12.5 KiB text (12552 B with
-  # the correction to unit norm through the error term, 12164 B without), the state within its C storage
+  # The passive-magnetic program (rods, eddy currents; its own row "rods"): 12.3 KiB text (12572 B now;
+  # docs/integration.md, Findings 6), the state within its C storage
   # (attsim_passive_sim_f, 1088 B), 704 B stack.
   set(ATTSIM_CROSS_PASSIVE_BUDGET_float "text=12800;data=0;bss=0;state=1088;stack=704")
   # The standard simulator in IGRF-14 (its own row "igrf13_sim"): the tables and the simulator, the state
