@@ -7,6 +7,7 @@
 
 #include "attsim/core/constants.hpp"
 #include "attsim/sim/model_sets.hpp"
+#include "attsim/sim/simulator.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "default_satellite.hpp"
 
@@ -64,6 +65,10 @@ enum class PassiveMix {
   rods4_distinct,  //!< all four torques and four rods on four axes, equatorial orbit
 };
 
+/// Every passive case, in the order the benches run and print them.
+inline constexpr PassiveMix passive_mixes[] = {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined,
+                                               PassiveMix::rods4_distinct};
+
 constexpr const char* passive_mix_name(PassiveMix mix) noexcept {
   switch (mix) {
     case PassiveMix::rods4: return "rods4";
@@ -108,6 +113,12 @@ template <typename T> EddyCurrentDamping<T> bench_eddy(PassiveMix mix) {
 /// The standard parameters of a passive case (the default satellite, all four torques).
 template <typename T> SimulatorParams<T> passive_params(PassiveMix mix) {
   return bench_params<T>(mix == PassiveMix::rods4_inclined ? TorqueMix::all_inclined : TorqueMix::all);
+}
+
+/// Initialises a passive-magnetic simulator (PassiveMagneticModels<T, Capacity>) with case `mix`.
+template <typename T, int Capacity>
+Status init_passive(Simulator<T, PassiveMagneticModels<T, Capacity>>& sim, PassiveMix mix) noexcept {
+  return sim.init(passive_params<T>(mix), bench_rods<T, Capacity>(mix), bench_eddy<T>(mix));
 }
 
 }  // namespace attsim::host::bench

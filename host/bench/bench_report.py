@@ -364,7 +364,8 @@ def main():
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS],
           [[c] + [f"{insns[f'{p}_{s}_{c}']:.0f} ({rhs[f'{p}_{s}_{c}']:.0f})" for p, _, _, s in TARGETS]
            for c in cases])
-    passive = ["rods4", "rods4_eddy", "rods4_inclined", "rods4_distinct"]
+    m4f_step = "cortex-m4f_float_"
+    passive = [k[len(m4f_step):] for k in insns if k.startswith(m4f_step + "rods")]  # in the image's order
     table("passive-magnetic set, four hysteresis rods (rod capacity 8): instructions per RK4 step (per right-hand "
           "side), qemu TCG plugin; host ns per step (median CPU)",
           ["case"] + [f"{p} {s}" for p, _, _, s in TARGETS] + ["host double ns", "host float ns"],

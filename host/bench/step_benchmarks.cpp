@@ -194,9 +194,8 @@ template <typename T> void attsim_igrf_case(benchmark::State& state) {
 /// One RK4 step per iteration of a passive-magnetic case (four hysteresis rods, PassiveMagneticModels with
 /// the C API's rod capacity of 8): the target images' cases of the same names.
 template <typename T> void attsim_passive_case(benchmark::State& state, attsim::host::bench::PassiveMix mix) {
-  namespace b = attsim::host::bench;
   attsim::Simulator<T, attsim::PassiveMagneticModels<T, 8>> sim;
-  if (sim.init(b::passive_params<T>(mix), b::bench_rods<T, 8>(mix), b::bench_eddy<T>(mix)) != attsim::Status::ok) {
+  if (attsim::host::bench::init_passive(sim, mix) != attsim::Status::ok) {
     state.SkipWithError("passive simulator refused its parameters");
     return;
   }
@@ -223,8 +222,7 @@ template <typename T> void register_all(const char* scalar) {
   benchmark::RegisterBenchmark((field + "8").c_str(), igrf_field<T, 8>);
   benchmark::RegisterBenchmark((field + "13").c_str(), igrf_field<T, 13>);
   benchmark::RegisterBenchmark((std::string("attsim/") + scalar + "/all_inclined_igrf13").c_str(), attsim_igrf_case<T>);
-  using attsim::host::bench::PassiveMix;
-  for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined, PassiveMix::rods4_distinct}) {
+  for (attsim::host::bench::PassiveMix mix : attsim::host::bench::passive_mixes) {
     const std::string name = std::string("attsim/") + scalar + "/" + attsim::host::bench::passive_mix_name(mix);
     benchmark::RegisterBenchmark(name.c_str(), attsim_passive_case<T>, mix);
   }

@@ -118,9 +118,7 @@ bool run_case(TorqueMix mix) {
 
 bool run_passive_case(PassiveMix mix) {
   using namespace attsim::host::bench;
-  if (passive.init(passive_params<Scalar>(mix), bench_rods<Scalar, ATTSIM_BENCH_ROD_CAPACITY>(mix), bench_eddy<Scalar>(mix)) !=
-      attsim::Status::ok)
-    return false;
+  if (init_passive(passive, mix) != attsim::Status::ok) return false;
   return count_case(passive, passive_mix_name(mix));
 }
 
@@ -179,7 +177,7 @@ int main() {
 #ifdef ATTSIM_BENCH_IGRF_STEP
   ok = run_igrf_case() && ok;
 #endif
-  for (PassiveMix mix : {PassiveMix::rods4, PassiveMix::rods4_eddy, PassiveMix::rods4_inclined, PassiveMix::rods4_distinct}) {
+  for (PassiveMix mix : attsim::host::bench::passive_mixes) {
     ok = run_passive_case(mix) && ok;
   }
   semihosting_write0(ok ? "attsim bench image: done\n" : "attsim bench image: a step failed\n");
