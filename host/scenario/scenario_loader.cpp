@@ -93,6 +93,14 @@ class Context {
     fail_at(it != seen_.end() ? it->second : toml::source_region{}, key, what);
   }
 
+  /// Fails naming `key` at the position remembered for `position_key`, a name of one instance of it
+  /// (rod_position_key), or where `key` was last read.
+  [[noreturn]] void fail_key_at(const std::string& position_key, const std::string& key, const std::string& what) const {
+    const auto it = seen_.find(position_key);
+    if (it == seen_.end()) fail_key(key, what);
+    fail_at(it->second, key, what);
+  }
+
   void remember(const std::string& key, const toml::source_region& r) { seen_[key] = r; }
   bool was_read(const std::string& key) const { return seen_.count(key) != 0; }
 
@@ -430,6 +438,12 @@ const char* rod_key_of(Status s, const HysteresisRod<double>& r) {
   }
 }
 
+/// The name under which the position of rod i's `key` (its leaf) is remembered: every rod's table has the
+/// same keys, so `torques.hysteresis_rod.volume` alone would point at the last rod.
+std::string rod_position_key(int i, const std::string& key) {
+  return "torques.hysteresis_rod[" + std::to_string(i) + "]." + key.substr(key.rfind('.') + 1);
+}
+
 /// [[torques.hysteresis_rod]]: an array of tables, one per rod.
 void read_rods(Context& ctx, TableReader& t, Scenario& sc) {
   HysteresisRods<double, kMaxRods>& rods = sc.passive.rods;
@@ -451,6 +465,7 @@ void read_rods(Context& ctx, TableReader& t, Scenario& sc) {
     const toml::table& rt = *(*a)[i].as_table();
     TableReader r(ctx, rt, "torques.hysteresis_rod",
                   {"axis", "volume", "coercivity", "remanence", "saturation", "initial_flux_density"});
+    for (auto&& [k, v] : rt) ctx.remember(rod_position_key(static_cast<int>(i), std::string(k.str())), v.source());
     HysteresisRod<double>& rod = rods.rods[i];
     rod.axis_B = vec3(r.vector<3>("axis"));
     rod.volume = r.number("volume");
@@ -682,8 +697,9 @@ void check_run(const Context& ctx, const Scenario& sc) {
 /// The rods and the eddy tensor as a float run takes them: each number rounded to float (a volume finite in
 /// double can overflow there), then the firmware's checks.
 void validate_passive_in_float(const Context& ctx, const Scenario& sc) {
-  const auto fail = [&](const std::string& key, Status st, const std::string& what) {
-    ctx.fail_key(key, what + status_message(st) + " once rounded to float (" + status_name(st) + ")");
+  // Fails naming key at the position remembered as `at`.
+  const auto fail = [&](const std::string& at, const std::string& key, Status st, const std::string& what) {
+    ctx.fail_key_at(at, key, what + status_message(st) + " once rounded to float (" + status_name(st) + ")");
   };
   const HysteresisRods<float, kMaxRods> rods = rods_cast<float>(sc.passive.rods);
   if (rods.enabled) {
@@ -693,18 +709,19 @@ void validate_passive_in_float(const Context& ctx, const Scenario& sc) {
       if (st == Status::ok) continue;
       const bool moment = st == Status::non_finite_parameter &&
                           !std::isfinite(r.volume / Constants<float>::vacuum_permeability);
-      fail(moment ? "torques.hysteresis_rod.volume" : rod_key_of(st, sc.passive.rods.rods[i]), st,
-           "rod " + std::to_string(i + 1) + ": ");
+      const std::string key = moment ? "torques.hysteresis_rod.volume" : rod_key_of(st, sc.passive.rods.rods[i]);
+      fail(rod_position_key(i, key), key, st, "rod " + std::to_string(i + 1) + ": ");
     }
     const Status st = rods.validate();  // the rods together (their total volume)
-    if (st != Status::ok) fail("torques.hysteresis_rod.volume", st, "the rods together: ");
+    const std::string key = "torques.hysteresis_rod.volume";
+    if (st != Status::ok) fail(key, key, st, "the rods together: ");
   }
   const EddyCurrentDamping<float> eddy = eddy_cast<float>(sc.passive.eddy);
   if (eddy.enabled) {
     const Status st = eddy.validate();
     const bool scalar = sc.form.eddy == EddyForm::coefficient;
-    if (st != Status::ok)
-      fail(scalar ? "torques.eddy_current.coefficient" : "torques.eddy_current.tensor", st, "");
+    const std::string key = scalar ? "torques.eddy_current.coefficient" : "torques.eddy_current.tensor";
+    if (st != Status::ok) fail(key, key, st, "");
   }
 }
 

@@ -335,6 +335,22 @@ TEST(ScenarioLoaderPassive, ATooCoarseStepForTheRodsNamesRunStepAndTheStepItSugg
   CHECK_TEXT(ok.ok(), ok.error.c_str());
 }
 
+TEST(ScenarioLoaderPassive, ARodRefusedInFloatIsNamedAtItsOwnLineNotTheLastRods) {
+  // Two rods; the first one's volume is finite in double but its moment coefficient V/μ0 overflows float.
+  std::string text = read_file(std::filesystem::path(ATTSIM_BAD_SCENARIOS_DIR) / "rod_volume_overflows_float.toml");
+  const std::string second =
+      "[[torques.hysteresis_rod]]\naxis = [0.0, 0.0, 1.0]\nvolume = 3e-7\ncoercivity = 12.0\nremanence = 0.004\n"
+      "saturation = 0.025\n";
+  text.insert(text.find("\n[initial]") + 1, second + "\n");
+  int line = 1;
+  for (std::size_t i = 0; i < text.find("volume = 1e33"); ++i) line += text[i] == '\n';
+  const LoadResult r = load(text);
+  CHECK(!r.ok());
+  STRCMP_EQUAL("torques.hysteresis_rod.volume", r.key.c_str());
+  CHECK_TEXT(r.error.rfind("test.toml:" + std::to_string(line) + ":", 0) == 0, r.error.c_str());
+  CHECK_TEXT(r.error.find("rod 1: ") != std::string::npos, r.error.c_str());
+}
+
 TEST_GROUP(ScenarioLoaderIgrf){};
 
 namespace {
