@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "attsim/attsim.h"
+#include "attsim/core/assert.hpp"
 #include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator.hpp"
 
@@ -130,7 +131,8 @@ template <typename T> attsim_status init(typename Api<T>::Storage* storage, cons
   if (s != Status::ok) return to_c(s);
   // cppcheck-suppress legacyUninitvar ; `out` is the placement new's result, initialised by it
   Slot<T>* out = new (&storage->opaque) Slot<T>{};
-  out->sim.init(p);  // cannot fail: p is valid
+  [[maybe_unused]] const Status set_up = out->sim.init(p);
+  ATTSIM_ASSERT(set_up == Status::ok);  // p validated above
   out->where = address_tag(storage);
   out->magic = kMagic<T>;
   return ATTSIM_OK;

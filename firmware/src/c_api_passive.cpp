@@ -78,7 +78,8 @@ template <typename T>
   if (s != Status::ok || (s = eddy.validate()) != Status::ok) return to_c(s);
   // Default-initialised in place (no temporary of the slot's size on the stack).
   PassiveSlot<T>* out = new (&storage->opaque) PassiveSlot<T>;
-  out->sim.init(p, rods, eddy);  // cannot fail: everything is valid
+  [[maybe_unused]] const Status set_up = out->sim.init(p, rods, eddy);
+  ATTSIM_ASSERT(set_up == Status::ok);  // p, rods and eddy validated before
   out->where = address_tag(storage);
   out->magic = kPassiveMagic<T>;
   return ATTSIM_OK;

@@ -60,7 +60,8 @@ attsim_status igrf_init(typename IgrfApi<T>::Storage* storage, const typename Ig
   if ((s = field.validate()) != Status::ok) return to_c(s);
   // Everything is valid: the storage is written from here on (default-initialised in place).
   IgrfSimSlot<T>* out = new (&storage->opaque) IgrfSimSlot<T>;
-  out->sim.init(p, field);  // cannot fail
+  [[maybe_unused]] const Status set_up = out->sim.init(p, field);
+  ATTSIM_ASSERT(set_up == Status::ok);  // p and field validated above
   out->where = address_tag(storage);
   out->magic = kIgrfSimMagic<T>;
   return ATTSIM_OK;

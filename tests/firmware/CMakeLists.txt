@@ -35,6 +35,10 @@ attsim_add_test(firmware_field_igrf_test field/igrf_test.cpp)
 target_compile_definitions(firmware_field_igrf_test PRIVATE ATTSIM_IGRF_DATA_FILE="${ATTSIM_IGRF_DATA_FILE}")
 target_include_directories(firmware_field_igrf_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The assertion hook: its unit defines the hook before Eigen is included, which the shared precompiled
+# header would have included first.
+attsim_add_test(firmware_core_assert_test core/assert_test.cpp NO_PCH)
+
 # The no-heap proof replaces the allocator in its own executable.
 attsim_add_test(firmware_sim_no_heap_test sim/no_heap_test.cpp)
 

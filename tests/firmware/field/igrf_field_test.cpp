@@ -60,7 +60,7 @@ TEST(IgrfField, DegreeOneAxialIsTheAlignedDipoleForAnyNodeEpochAndEarthAngle) {
     CHECK(p.validate() == Status::ok);
     IgrfField<double, 1> f;
     f.set(p, orbit_of(R, inc));
-    f.model().set_coefficient(1, 1, 0.0, 0.0);
+    CHECK(f.model().set_coefficient(1, 1, 0.0, 0.0));
     attsim::DipoleFieldParams<double> d;
     d.equatorial = -f.model().g_nT(1, 0) * 1e-9;
     d.reference_radius = 6371200.0;
@@ -150,9 +150,9 @@ TEST(IgrfField, ARepeatedCallGivesAFreshPolicysValueAndSeesChangedCoefficients) 
     // Another time is another value; a coefficient changed through model() is seen at the same (u, t).
     CHECK(!(f.orbital(u, t + 1.0) == first));
     f.orbital(u, t);
-    f.model().set_coefficient(1, 0, 0.0, 0.0);
+    CHECK(f.model().set_coefficient(1, 0, 0.0, 0.0));
     other = fresh;
-    other.model().set_coefficient(1, 0, 0.0, 0.0);
+    CHECK(other.model().set_coefficient(1, 0, 0.0, 0.0));
     const Vec3<double> changed = f.orbital(u, t);
     CHECK(changed == other.orbital(u, t) && (changed - first).norm() > 0.5 * first.norm());
     f.set(p, orbit);  // set() forms the coefficients again

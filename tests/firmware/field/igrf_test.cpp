@@ -224,6 +224,23 @@ TEST(Igrf, EpochsOutside1900To2030AreRefusedAndChangeNothing) {
   CHECK(d.init(2030.0) == Status::ok);
 }
 
+TEST(Igrf, ACoefficientOutsideTheModelOrNotFiniteIsRefusedAndChangesNothing) {
+  Igrf<double, 2> f;
+  CHECK(f.init(2026.0) == Status::ok);
+  const Vec3<double> p(7.0e6, 1.0e5, 2.0e6);
+  const Vec3<double> before = f.earth_fixed(p);
+  const double g10 = f.g_nT(1, 0), g11 = f.g_nT(1, 1);
+  const int bad_index[][2] = {{0, 0}, {3, 0}, {1, 2}, {2, -1}, {-1, 0}};
+  for (const auto& nm : bad_index) CHECK(!f.set_coefficient(nm[0], nm[1], 1.0, 1.0));
+  CHECK(!f.set_coefficient(1, 0, NAN, 0.0));
+  CHECK(!f.set_coefficient(1, 1, 0.0, INFINITY));
+  CHECK(f.earth_fixed(p) == before);
+  DOUBLES_EQUAL(g10, f.g_nT(1, 0), 0.0);
+  DOUBLES_EQUAL(g11, f.g_nT(1, 1), 0.0);
+  CHECK(f.set_coefficient(1, 0, 0.0, 0.0));
+  DOUBLES_EQUAL(0.0, f.g_nT(1, 0), 0.0);
+}
+
 TEST(Igrf, TheSecularVariationCarriesThe2025ModelForward) {
   // At 2030.0 the dipole term is g10(2025) + 5 yr × 12.6 nT/yr = −29287.0 nT (the file's values).
   Igrf<double, 1> d;

@@ -6,8 +6,13 @@
 // no Eigen operation ever needs the heap.
 #pragma once
 
+#include "attsim/core/assert.hpp"
 #include "attsim/core/fp_model.hpp"  // refuses -ffast-math and -ffinite-math-only
 
+// Eigen's checks go to the assertion hook (core/assert.hpp) when one is defined and Eigen checks at all.
+#if defined(ATTSIM_ASSERT_HOOK) && !defined(eigen_assert) && !defined(NDEBUG) && !defined(EIGEN_NO_DEBUG)
+#define eigen_assert(x) ATTSIM_ASSERT(x)
+#endif
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 

@@ -75,13 +75,15 @@ template <typename T, int N> class Igrf {
   }
 
   /// Replaces the epoch's coefficient (n, m) by g_nm = g, h_nm = h [nT] (h ignored for m = 0): a
-  /// custom or truncated model, e.g. the axial dipole of g10 alone. 1 ≤ n ≤ N, 0 ≤ m ≤ n, else nothing.
-  void set_coefficient(int n, int m, T g_nT, T h_nT) noexcept {
-    if (n < 1 || n > N || m < 0 || m > n) return;
+  /// custom or truncated model, e.g. the axial dipole of g10 alone. True when stored; false, and the
+  /// model unchanged, unless 1 ≤ n ≤ N, 0 ≤ m ≤ n and both values are finite.
+  [[nodiscard]] bool set_coefficient(int n, int m, T g_nT, T h_nT) noexcept {
+    if (n < 1 || n > N || m < 0 || m > n || !is_finite(g_nT) || !is_finite(h_nT)) return false;
     const T f = schmidt_scale(n, m) * T(1e-9);
     Term& term = terms_[static_cast<std::size_t>(index(n, m))];
     term.g = f * g_nT;
     term.h = m == 0 ? T(0) : f * h_nT;
+    return true;
   }
 
   /// The epoch's g_nm [nT] (0 outside 1 ≤ n ≤ N, 0 ≤ m ≤ n).

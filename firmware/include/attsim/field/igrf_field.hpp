@@ -30,6 +30,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "attsim/core/assert.hpp"
 #include "attsim/core/finite.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
@@ -69,9 +70,14 @@ template <typename T, int N = 13> class IgrfField {
 
   /// Sets the orbit and the epoch; p must have validated (the coefficients are formed here, once).
   void set(const Params& p, const CircularOrbit<T>& orbit) noexcept {
-    static_cast<void>(model_.init(p.epoch));
-    for (int n = p.max_degree > 0 ? p.max_degree + 1 : N + 1; n <= N; ++n)
-      for (int m = 0; m <= n; ++m) model_.set_coefficient(n, m, T(0), T(0));
+    [[maybe_unused]] const Status formed = model_.init(p.epoch);
+    ATTSIM_ASSERT(formed == Status::ok);  // p validated: the epoch is in range
+    for (int n = p.max_degree > 0 ? p.max_degree + 1 : N + 1; n <= N; ++n) {
+      for (int m = 0; m <= n; ++m) {
+        [[maybe_unused]] const bool zeroed = model_.set_coefficient(n, m, T(0), T(0));
+        ATTSIM_ASSERT(zeroed);
+      }
+    }
     radius_ = orbit.radius;
     a_over_r_ = Igrf<T, N>::reference_radius / orbit.radius;
     sin_i_ = std::sin(orbit.inclination);
