@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace attsim::cli {
@@ -39,18 +40,44 @@ std::string unique_suffix() {
   return s;
 }
 
+/// The file that `path` names once its symbolic links are followed (at most kLinkHops of them; a
+/// relative link is taken from the link's own directory). A path that is no link is returned as is.
+std::string follow_links(const std::string& path) {
+  constexpr int kLinkHops = 40;  // as the kernel's own limit (ELOOP)
+  std::string p = path;
+  for (int hop = 0; hop < kLinkHops; ++hop) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return p;
+    char target[4096];
+    const ssize_t n = ::readlink(p.c_str(), target, sizeof target - 1);
+    if (n < 0) return p;
+    const std::string t(target, static_cast<std::size_t>(n));
+    const std::size_t slash = p.find_last_of('/');
+    p = t.front() == '/' || slash == std::string::npos ? t : p.substr(0, slash + 1) + t;
+  }
+  return p;
+}
+
 }  // namespace
 
 AtomicFile::~AtomicFile() { discard(); }
 
-bool AtomicFile::open(const std::string& path) {
+bool AtomicFile::open(const std::string& target) {
   discard();
-  path_ = path;
+  path_ = target;
+  const std::string path = follow_links(target);
+  struct stat existing {};
+  const bool exists = ::stat(path.c_str(), &existing) == 0;
+  if (exists && S_ISDIR(existing.st_mode)) {
+    error_ = target + ": is a directory";
+    return false;
+  }
+  if (exists && !S_ISREG(existing.st_mode)) return open_in_place(path);
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
   if (base.empty()) {
-    error_ = path + ": not a file name";
+    error_ = target + ": not a file name";
     return false;
   }
   // O_EXCL makes the name this call's alone; mode 0666 gets the process's umask from the kernel, so
@@ -63,18 +90,38 @@ bool AtomicFile::open(const std::string& path) {
     if (fd < 0 && errno != EEXIST) break;
   }
   if (fd < 0) {
-    error_ = path + ": cannot create a file there (" + std::strerror(errno) + ")";
+    error_ = target + ": cannot create a file there (" + std::strerror(errno) + ")";
     tmp_.clear();
     return false;
   }
-  f_ = fdopen(fd, "w");
-  if (!f_) {
-    error_ = path + ": " + std::strerror(errno);
+  // A file replaced keeps its permission bits (set on the descriptor, so on this file only).
+  if (exists && ::fchmod(fd, existing.st_mode & 07777) != 0) {
+    error_ = target + ": cannot give the new file the old one's permissions (" + std::strerror(errno) + ")";
     ::close(fd);
     std::remove(tmp_.c_str());
     tmp_.clear();
     return false;
   }
+  f_ = fdopen(fd, "w");
+  if (!f_) {
+    error_ = target + ": " + std::strerror(errno);
+    ::close(fd);
+    std::remove(tmp_.c_str());
+    tmp_.clear();
+    return false;
+  }
+  final_ = path;
+  return true;
+}
+
+bool AtomicFile::open_in_place(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0 || !(f_ = fdopen(fd, "w"))) {
+    error_ = path_ + ": cannot write there (" + std::strerror(errno) + ")";
+    if (fd >= 0) ::close(fd);
+    return false;
+  }
+  final_ = path;
   return true;
 }
 
@@ -91,7 +138,8 @@ bool AtomicFile::commit() {
     discard();
     return false;
   }
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (tmp_.empty()) return true;  // written in place (a device or a pipe)
+  if (std::rename(tmp_.c_str(), final_.c_str()) != 0) {
     error_ = path_ + ": cannot move the finished file into place (" + std::strerror(errno) + ")";
     discard();
     return false;

@@ -4,8 +4,11 @@
 // its own (created exclusively, so concurrent runs never share one); commit() flushes, closes and renames
 // it into place (rename is atomic within a file system). If commit() is never reached — an error, an
 // exception, an interrupt (interrupt.hpp) — the destructor removes the temporary, so no half-written
-// file is ever left under the target's name. The file gets the permissions a plain create would give it
-// (0666 less the umask).
+// file is ever left under the target's name. A new file gets the permissions a plain create would give
+// it (0666 less the umask); a file replaced keeps its permission bits (not its owner, and other hard links
+// to it keep the old contents). A symbolic link is followed: the file it points to is replaced, the link
+// stays. A target that exists and is no regular file (a device such as /dev/null, a pipe) is written in
+// place, as an ordinary open would: only a regular file can appear whole.
 #pragma once
 
 #include <cstdio>
@@ -20,7 +23,8 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  /// Creates the temporary for `path`; false (with error() set) when that is impossible.
+  /// Creates the temporary for `path` (or opens a device or pipe there); false (with error() set) when
+  /// that is impossible.
   bool open(const std::string& path);
 
   /// The stream to write to (valid between open() and commit()).
@@ -34,9 +38,13 @@ class AtomicFile {
 
  private:
   void discard() noexcept;
+  bool open_in_place(const std::string& path);
 
-  std::FILE* f_ = nullptr;
-  std::string path_, tmp_, error_;
+  std::FILE* f_ = nullptr;  //!< the stream being written
+  std::string path_;        //!< the path as given (named in errors)
+  std::string final_;       //!< the file written once links are followed
+  std::string tmp_;         //!< the temporary (empty when writing in place)
+  std::string error_;       //!< why the last call failed
 };
 
 }  // namespace attsim::cli
