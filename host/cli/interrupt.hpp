@@ -4,8 +4,10 @@
 // std::sig_atomic_t. The run loops poll interrupt_signal() and the verb then unwinds through fail(), so
 // every AtomicFile's destructor removes its temporary and the last line on stderr says what was written.
 // The exit status is 128 + the signal's number (130 for SIGINT, 143 for SIGTERM), the status a shell
-// reports for a process the signal ended. A second signal of the same kind takes its default action and
-// ends the process at once (for a stage that does not poll, such as the reference integration).
+// reports for a process the signal ended. A further SIGINT or SIGTERM within a second of the first is
+// taken as a copy of it and ignored (GNU timeout signals the process and then its process group); one
+// after that takes the signal's default action and ends the process at once (for a stage that does not
+// poll, such as the reference integration).
 #pragma once
 
 #include <string>

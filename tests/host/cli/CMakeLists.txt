@@ -4,6 +4,7 @@ attsim_add_test(host_cli_convergence_test convergence_test.cpp LIBS attsim_host_
 target_compile_definitions(host_cli_convergence_test PRIVATE
   ATTSIM_CONVERGE_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/converge.toml")
 attsim_add_test(host_cli_atomic_file_test atomic_file_test.cpp LIBS attsim_host_cli)
+attsim_add_test(host_cli_interrupt_handler_test interrupt_handler_test.cpp LIBS attsim_host_cli)
 
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/run_cli_case.cmake)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
