@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -48,14 +49,25 @@ struct Row {
   double t, angle_deg, rate, rotation_deg;
 };
 
+/// [-] most reports a run may keep for its CSV (32 B each in memory, 1.6 GB at the limit).
+constexpr std::uint64_t kMaxSeriesRows = 50000000;
+
 }  // namespace
 
 void run_settle(const SettleOptions& o) {
+  if (std::filesystem::path(o.png).extension() != ".png")
+    fail("settle", "-o must name a .png file (the CSV is written beside it), got '" + o.png + "'");
   const host::Scenario s = load_scenario_or_fail("settle", o.scenario);
+  const std::uint64_t reports = host::total_steps(s) / host::steps_per_output(s) + 1;
+  if (reports > kMaxSeriesRows) {
+    fail("settle", s.source + ": run.output_every gives " + std::to_string(reports) +
+                       " reports (run.duration / run.output_every), more than the " + std::to_string(kMaxSeriesRows) +
+                       " the series can hold; lengthen run.output_every");
+  }
   const host::SettleCriterion c = criterion_of(s);
   host::SettleTracker tracker(c);
   std::vector<Row> rows;
-  rows.reserve(static_cast<std::size_t>(host::total_steps(s) / host::steps_per_output(s) + 1));
+  rows.reserve(static_cast<std::size_t>(reports));
   const double r2d = 180.0 / Constants<double>::pi;
   const auto t0 = std::chrono::steady_clock::now();
   ProgressBar bar("settle", !o.quiet);

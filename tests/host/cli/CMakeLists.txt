@@ -180,11 +180,22 @@ set_tests_properties(host_cli_print_rods_identical PROPERTIES DEPENDS host_cli_p
 attsim_cli_case(compare_rods ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot
   --tolerance 1e-5 --out-dir ${work}/compare_rods
   OPTIONS "-DJSON_KEYS=double.max_angle_error_rad\\;reference.self_check_angle_rad\\;pass" "-DSTDOUT_MATCH=\"pass\": true")
-# settle: a slow release settles (and the run stops there); a 600 s tumble does not, with null times.
+# settle: a slow release settles (and the run stops there); a 600 s tumble does not (its window is 60 s), with
+# null times.
 attsim_cli_case(settle_json ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --json --no-plot -q
   -o ${work}/settle/settle.png
   OPTIONS "-DJSON_KEYS=settled\\;settle_time_s\\;final_angle_deg\\;max_angle_after_settle_deg\\;final_rate_rad_s\\;final_rotation_to_field_deg"
           "-DSTDOUT_MATCH=\"settled\": true" -DCSV=${work}/settle/settle.csv)
+# settle: -o must name the plot (a CSV name would be overwritten by the PNG), and a series too long to keep
+# is refused naming run.output_every, before any run.
+attsim_cli_case(settle_refuses_a_csv_name ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --no-plot -q
+  -o ${work}/settle_csv_name/out.csv
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=-o must name a \\.png file" -DONE_LINE_STDERR=ON
+          -DABSENT=${work}/settle_csv_name/out.csv -DCLEAN_DIR=${work}/settle_csv_name)
+attsim_cli_case(settle_refuses_too_many_reports ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_too_many_reports.toml
+  --no-plot -q -o ${work}/settle_too_many/settle.png
+  OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=run\\.output_every gives 4000000001 reports" -DONE_LINE_STDERR=ON
+          -DABSENT=${work}/settle_too_many/settle.csv -DCLEAN_DIR=${work}/settle_too_many)
 attsim_cli_case(settle_not_settled ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot -q
   -o ${work}/unsettled/settle.png
   OPTIONS "-DSTDOUT_MATCH=\"settled\": false,[^}]*\"settle_time_s\": null,[^}]*\"max_angle_after_settle_deg\": null")
