@@ -76,7 +76,7 @@ void run_field(const FieldOptions& o) {
     j.add("decimal_year", year).add("degree", static_cast<std::uint64_t>(o.degree));
     j.add("latitude", o.geocentric ? "geocentric" : "geodetic");
     j.add("lat_deg", o.lat_deg).add("lon_deg", o.lon_deg).add("alt_m", o.alt_m);
-    std::printf("%s\n", j.str().c_str());
+    std::fputs(j.str().c_str(), stdout);
     return;
   }
   std::printf("IGRF-14 degree %d at %.6f (%s), %s latitude %.6f deg, longitude %.6f deg, altitude %.3f m\n",

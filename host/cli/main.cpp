@@ -3,8 +3,10 @@
 // Each verb is a pair of files, <verb>_command.{hpp,cpp} (in host/cli/ or in the part that owns it, see
 // CMakeLists.txt here): an options struct and run_<verb>(options). This file maps the command line onto
 // the options and so is the one unit that compiles CLI11. To add a verb: write its pair and add it below.
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
@@ -99,7 +101,7 @@ void add_verbs(CLI::App& app) {
     sub.add_option("--alt", o.alt_m,
                    "Altitude [m]: above the WGS 84 ellipsoid, or with --geocentric above the 6371.2 km sphere")
         ->required();
-    sub.add_option("--date", o.date, "UTC time, ISO 8601: YYYY-MM-DD[THH:MM[:SS[.fff]]][Z], 1900 to 2030")
+    sub.add_option("--date", o.date, "UTC time, ISO 8601: YYYY-MM-DD[THH:MM[:SS[.fff]]][Z], 1900-01-01 to 2030-01-01")
         ->required();
     sub.add_flag("--geocentric", o.geocentric, "Geocentric latitude, altitude and north-east-down axes");
     sub.add_option("--degree", o.degree, "Maximum degree N of the model, 1 to 13")
@@ -160,17 +162,23 @@ int run(int argc, char** argv) {
     return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
   });
   add_verbs(app);
+  int status = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    status = app.exit(e);  // also --help and --version, which print and succeed
   } catch (const VerbExit& e) {
     return e.exit_code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "attsim: %s\n", e.what());
     return 1;
   }
-  return 0;
+  // Success only if what was printed reached standard output (not so on a full disk or a closed pipe).
+  if (status == 0 && (std::fflush(stdout) != 0 || std::ferror(stdout))) {
+    std::fprintf(stderr, "attsim: writing to standard output failed (%s)\n", std::strerror(errno));
+    return 1;
+  }
+  return status;
 }
 
 }  // namespace

@@ -186,6 +186,13 @@ attsim_cli_case(settle_json ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick
   -o ${work}/settle/settle.png
   OPTIONS "-DJSON_KEYS=settled\\;settle_time_s\\;final_angle_deg\\;max_angle_after_settle_deg\\;final_rate_rad_s\\;final_rotation_to_field_deg"
           "-DSTDOUT_MATCH=\"settled\": true" -DCSV=${work}/settle/settle.csv)
+# What a verb prints must reach standard output: on a full device the verb fails, saying so.
+foreach(verb_args IN ITEMS "scenario --print-default" "--version" "field --lat 40 --lon -105 --alt 0 --date 2026-01-01 --json")
+  string(MAKE_C_IDENTIFIER "${verb_args}" id)
+  add_test(NAME host_cli_stdout_full_fails_${id}
+           COMMAND sh -c "\"$0\" ${verb_args} 2>&1 >/dev/full | grep -q 'writing to standard output failed' && ! \"$0\" ${verb_args} >/dev/full 2>/dev/null"
+                   $<TARGET_FILE:attsim>)
+endforeach()
 # settle: -o must name the plot (a CSV name would be overwritten by the PNG), and a series too long to keep
 # is refused naming run.output_every, before any run.
 attsim_cli_case(settle_refuses_a_csv_name ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/settle_quick.toml --no-plot -q
