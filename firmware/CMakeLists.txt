@@ -74,7 +74,7 @@ target_compile_options(attsim_firmware PRIVATE
 # on the M4F "off" costs 560 B of text and 120 instructions per step (docs/integration.md). The Linux
 # cross presets pin "off", so that the CppUTest suites, tuned on the host, run the host's arithmetic.
 set(ATTSIM_FP_CONTRACT fast CACHE STRING "-ffp-contract= for the firmware and its users (fast or off)")
-if(ATTSIM_FP_CONTRACT STREQUAL "")  # a cache that predates the pin: the default
+if(ATTSIM_FP_CONTRACT STREQUAL "")  # an empty cache value means the default
   set_property(CACHE ATTSIM_FP_CONTRACT PROPERTY VALUE fast)
 endif()
 set_property(CACHE ATTSIM_FP_CONTRACT PROPERTY STRINGS fast off)

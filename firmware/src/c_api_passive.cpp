@@ -12,7 +12,7 @@ using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the sha
 
 template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
 
-// The same header as the standard Slot (c_api.cpp), with magic words of its own.
+// The same header as the standard Slot (c_api_internal.hpp), with magic words of its own.
 template <typename T> using PassiveSlot = SlotOf<PassiveSim<T>>;
 
 // "ATPF" / "ATPD" in memory order on a little-endian target.

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "attsim/attsim_igrf.h"
+#include "attsim/core/assert.hpp"
 #include "attsim/field/igrf.hpp"
 
 namespace {
@@ -14,7 +15,7 @@ constexpr std::uint32_t kMagic = 0x49475246u;  // "IGRF"
 
 template <typename T> struct IgrfSlot {
   std::uint32_t magic;
-  attsim::Igrf<T, 13> model;
+  attsim::Igrf<T, attsim::igrf14::max_degree> model;
 };
 
 static_assert(sizeof(IgrfSlot<float>) <= sizeof(attsim_igrf_f), "attsim_igrf_f storage too small");
@@ -24,13 +25,14 @@ static_assert(alignof(IgrfSlot<double>) <= alignof(attsim_igrf_d), "attsim_igrf_
 
 template <typename T, typename Storage> attsim_status init(Storage* storage, T year) {
   if (storage == nullptr) return ATTSIM_NULL_ARGUMENT;
-  using Model = attsim::Igrf<T, 13>;
   // The one refusal of Igrf::init, checked before the storage is touched (no model copy on the stack).
-  if (!(year >= Model::first_epoch && year <= Model::last_epoch)) return ATTSIM_EPOCH_OUT_OF_RANGE;
+  if (!attsim::Igrf<T, attsim::igrf14::max_degree>::epoch_valid(year)) return ATTSIM_EPOCH_OUT_OF_RANGE;
   // cppcheck-suppress legacyUninitvar ; `out` is the placement new's result, initialised by it
   IgrfSlot<T>* out = new (&storage->opaque) IgrfSlot<T>{};
+  [[maybe_unused]] const attsim::Status formed = out->model.init(year);
+  ATTSIM_ASSERT(formed == attsim::Status::ok);  // the epoch was checked above
   out->magic = kMagic;
-  return static_cast<attsim_status>(out->model.init(year));
+  return ATTSIM_OK;
 }
 
 template <typename T, typename Storage> attsim_status field(const Storage* storage, const T r_E[3], T B_E[3]) {

@@ -15,7 +15,7 @@ namespace {
 
 using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
 
-template <typename T> using IgrfSim = attsim::Simulator<T, attsim::StandardModels<T>, attsim::IgrfField<T, 13>>;
+template <typename T> using IgrfSim = attsim::Simulator<T, attsim::StandardModels<T>, attsim::IgrfField<T, attsim::igrf14::max_degree>>;
 template <typename T> using IgrfSimSlot = SlotOf<IgrfSim<T>>;
 
 template <typename T> struct IgrfApi;  // maps a scalar to its C types

@@ -31,7 +31,8 @@ extern "C" {
   /* Forms the coefficients for decimal_year; ATTSIM_EPOCH_OUT_OF_RANGE outside 1900.0 to 2030.0. */ \
   attsim_status attsim_igrf_init_##S(attsim_igrf_##S* model, T decimal_year);                         \
   /* B_E [T] at the Earth-fixed position r_E [m]; ATTSIM_NON_FINITE_PARAMETER when r_E is zero or not \
-     finite (nothing written). */                                                                     \
+     finite, ATTSIM_NON_FINITE_STATE when B_E would not be (near the centre), ATTSIM_NULL_ARGUMENT,  \
+     ATTSIM_NOT_INITIALISED; nothing written unless ATTSIM_OK. */                                     \
   attsim_status attsim_igrf_field_##S(const attsim_igrf_##S* model, const T r_E[3], T B_E[3]);
 
 ATTSIM_DECLARE_IGRF_C_API(f, float, 106)
@@ -41,7 +42,8 @@ ATTSIM_DECLARE_IGRF_C_API(d, double, 210)
 
 /* The standard simulator (attsim/attsim.h) flown in IGRF-14 of degree 13 instead of the aligned dipole:
    the field at every RK stage where the satellite is, from the orbit's node, the epoch and the Earth's
-   rotation (docs/field.md). The standard parameters keep their meaning (their dipole field is unused);
+   rotation (docs/field.md). The standard parameters keep their meaning; their dipole field is not flown
+   but is still validated (a zero field radius is refused as in the standard simulator);
    the functions mirror the standard ones with the prefix attsim_igrf_sim_. The Jacobi integral is not
    defined in this field: there is no energy read-out. */
 #define ATTSIM_DECLARE_IGRF_SIM_C_API(S, T, STORAGE_WORDS)                                             \

@@ -29,7 +29,7 @@ template <typename T, typename... Models> struct ModelSet {
 
   Tuple models;  //!< the models, each with its own parameters and `enabled` flag
 
-  /// First index of model type M in the set (M must be in the set).
+  /// First index of model type M in the set; size when M is not in it.
   template <typename M> static constexpr std::size_t index_of() noexcept {
     constexpr bool match[] = {std::is_same_v<M, Models>..., false};
     std::size_t i = 0;
@@ -53,8 +53,8 @@ template <typename T, typename... Models> struct ModelSet {
 
   /// Sum of the enabled torques [N m], in tuple order, at models' state s; writes the state's derivative
   /// into ds (zero for a disabled model). s and ds hold state_size entries (unused when it is 0). Always
-  /// inlined into the right-hand side (its one caller) and accumulated in three scalars: a Vec3
-  /// accumulator was kept in memory and re-read with partial vector loads.
+  /// inlined into the right-hand side (its one caller) and accumulated in three scalars, which stay in
+  /// registers (a Vec3 accumulator is spilled to memory and re-read with partial vector loads).
   template <typename C> ATTSIM_ALWAYS_INLINE Vec3<T> total(const C& c, const T* s, T* ds) const noexcept {
     T s0 = T(0), s1 = T(0), s2 = T(0);
     sum_each(c, s, ds, s0, s1, s2, std::index_sequence_for<Models...>{});

@@ -65,10 +65,15 @@ template <typename T, int N> class Igrf {
   /// A model with every coefficient zero (B = 0) until init() succeeds.
   Igrf() = default;
 
+  /// True when init() takes `decimal_year` [yr]: first_epoch ≤ decimal_year ≤ last_epoch (NaN is not).
+  static constexpr bool epoch_valid(T decimal_year) noexcept {
+    return decimal_year >= first_epoch && decimal_year <= last_epoch;
+  }
+
   /// Forms the coefficients for `decimal_year` [yr] (e.g. 2026.5); epoch_out_of_range (and the model
-  /// unchanged) unless first_epoch ≤ decimal_year ≤ last_epoch.
+  /// unchanged) unless epoch_valid(decimal_year).
   Status init(T decimal_year) noexcept {
-    if (!(decimal_year >= first_epoch && decimal_year <= last_epoch)) return Status::epoch_out_of_range;
+    if (!epoch_valid(decimal_year)) return Status::epoch_out_of_range;
     epoch_ = decimal_year;
     load<1>(decimal_year);
     return Status::ok;

@@ -51,8 +51,7 @@ template <typename T> struct IgrfFieldParams {
   /// non_finite_parameter, or epoch_out_of_range outside IGRF-14's 1900.0 … 2030.0.
   Status validate() const noexcept {
     if (!is_finite(raan) || !is_finite(epoch) || !is_finite(era_at_epoch)) return Status::non_finite_parameter;
-    if (!(epoch >= T(igrf14::first_year) && epoch <= T(igrf14::last_year + igrf14::secular_variation_years)))
-      return Status::epoch_out_of_range;
+    if (!Igrf<T, igrf14::max_degree>::epoch_valid(epoch)) return Status::epoch_out_of_range;
     return Status::ok;
   }
 };

@@ -9,7 +9,7 @@
  *                  Vec<n> for a vector): the C API converts it both ways, the host casts it between
  *                  scalars, and the fuzzer edits it, all from this line;
  *           SHELL  the field is one of the shell's (k, axis) pair, which make_shell turns into
- *                  shell.K (firmware/src/c_api.cpp converts it and gives its C default by hand)
+ *                  shell.K (firmware/src/c_api_internal.hpp converts it and gives its C default by hand)
  *   member  the SimulatorParams<T> member it becomes (for SHELL, the member it ends up in)
  *   key     the scenario-file key the value is read from (host/scenario/README.md), as written for the
  *           first of a key's alternative forms; "" when scenario files do not set it

@@ -5,9 +5,10 @@
 //          sim.step(10);                             // ten steps of params.dt
 //          attsim::Vec4<float> q = sim.q_OB();
 // step(n) is all-or-nothing: either n steps are taken, or the state, the time and the tick count are
-// left exactly as they were and the error is returned (and latched: later steps return
-// simulator_faulted until init() is called again). A step fails with non_finite_state when the new
-// state, the quaternion's squared norm, or the time at the end of the call would not be a finite number.
+// left exactly as they were and the error is returned. A step fails with non_finite_state when the new
+// state, the quaternion's squared norm, or the time at the end of the call would not be a finite number;
+// that error is latched (later steps return simulator_faulted until init() is called again), while a call
+// refused before stepping (not_initialised, step_count_too_large) changes nothing and latches nothing.
 //
 // The state update is compensated (integrators/compensated_sum.hpp): the state is carried as x + e,
 // so the rounding of x + dx is not lost at every step. After every step the quaternion q + e is brought
