@@ -10,6 +10,7 @@ namespace {
 
 using namespace attsim::c_api;  // NOLINT(google-build-using-namespace): the shared C API helpers
 
+static_assert(ATTSIM_ROD_CAPACITY == attsim::default_rod_capacity, "the C API's rod capacity is the C++ default");
 template <typename T> using PassiveSim = attsim::Simulator<T, attsim::PassiveMagneticModels<T, ATTSIM_ROD_CAPACITY>>;
 
 // The same header as the standard Slot (c_api_internal.hpp), with magic words of its own.

@@ -114,13 +114,13 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
   return propagate_reference(model, model.initial_state(p), Real(p.t0), times, options);
 }
 
-ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double>& rods,
                                  const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
                                  const ReferenceOptions& options) {
   return propagate_reference(p, rods, eddy, nullptr, times, options);
 }
 
-ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double>& rods,
                                  const EddyCurrentDamping<double>& eddy, const IgrfFieldParams<double>* igrf,
                                  const std::vector<Real>& times, const ReferenceOptions& options) {
   ReferenceModel<Real> model = ReferenceModel<Real>::from_params(p);

@@ -40,7 +40,7 @@ struct ReferenceSample {
   Vec3<Real> omega_BN_B;            //!< [rad/s] absolute rate, body axes
   Real energy = 0;                  //!< [J] Jacobi integral (meaningful when energy_defined); with rods
                                     //!< or eddy currents, the conservative torques' part of it
-  std::array<Real, 8> rod_B{};      //!< [T] flux density of each rod (the first ReferenceRun::n_rods)
+  std::array<Real, default_rod_capacity> rod_B{};  //!< [T] flux density of each rod (the first ReferenceRun::n_rods)
 };
 
 /// A reference run at the report times.
@@ -75,13 +75,13 @@ ReferenceRun propagate_reference(const SimulatorParams<double>& p, const std::ve
 
 /// The same with hysteresis rods and eddy-current damping (their parameters read as plain numbers; the
 /// rods' initial flux as the firmware defines it: B(0) when given, else the limb of the initial sign of Ḣ).
-ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double>& rods,
                                  const EddyCurrentDamping<double>& eddy, const std::vector<Real>& times,
                                  const ReferenceOptions& options = {});
 
 /// The same in the IGRF-14 field of igrf (its epoch, RAAN, Earth angle at t = 0 and degree), evaluated by
 /// the reference's own code (reference_igrf.hpp); igrf null is the aligned dipole of p.field.
-ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double, 8>& rods,
+ReferenceRun propagate_reference(const SimulatorParams<double>& p, const HysteresisRods<double>& rods,
                                  const EddyCurrentDamping<double>& eddy, const IgrfFieldParams<double>* igrf,
                                  const std::vector<Real>& times, const ReferenceOptions& options = {});
 

@@ -40,7 +40,7 @@ enum class ShellForm { k_axis, permeability_volume_axis, susceptibility };
 enum class EddyForm { coefficient, tensor };
 
 /// Most hysteresis rods a scenario holds (the passive-magnetic model set's capacity).
-inline constexpr int kMaxRods = 8;
+inline constexpr int kMaxRods = default_rod_capacity;
 
 /// The dissipative magnetic models of a scenario (the passive-magnetic set's models past the standard four).
 struct PassiveMagnetics {

@@ -112,7 +112,7 @@ std::string scenario_to_toml(const Scenario& sc) {
   const PassiveMagnetics& pm = sc.passive;
   for (int i = 0; i < pm.rods.count; ++i) {
     const HysteresisRod<double>& r = pm.rods.rods[i];
-    o << "[[torques.hysteresis_rod]]               # one table per rod (optional, at most 8)\n";
+    o << "[[torques.hysteresis_rod]]               # one table per rod (optional, at most " << kMaxRods << ")\n";
     o << line("axis", vec3(r.axis_B), "body axes (normalised)");
     o << line("volume", num(r.volume), "m^3, V");
     o << line("coercivity", num(r.coercivity), "A/m, H_c");

@@ -30,7 +30,7 @@ using ClosedLoopModels = ModelSet<T, GravityGradient<T>, PermanentDipole<T>, Ind
                                   AerodynamicDrag<T>, CommandedDipole<T>, CommandedTorque<T>>;
 
 /// The standard four, then up to RodCapacity hysteresis rods and eddy-current damping.
-template <typename T, int RodCapacity = 8>
+template <typename T, int RodCapacity = default_rod_capacity>
 using PassiveMagneticModels = ModelSet<T, GravityGradient<T>, PermanentDipole<T>, InducedMagnetization<T>,
                                        AerodynamicDrag<T>, HysteresisRods<T, RodCapacity>, EddyCurrentDamping<T>>;
 

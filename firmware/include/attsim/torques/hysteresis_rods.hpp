@@ -118,9 +118,13 @@ template <typename T> struct HysteresisRodCoefficients {
   }
 };
 
+/// [-] the rod capacity of a set that names none: the C API's (ATTSIM_ROD_CAPACITY in attsim/attsim.h,
+/// held equal to this by firmware/src/c_api_passive.cpp).
+inline constexpr int default_rod_capacity = 8;
+
 /// Up to Capacity rods; their flux densities B_i [T] are the model's state (one variable per rod of the
 /// capacity, so the state's size is known at compile time; rods past `count` stay at zero).
-template <typename T, int Capacity = 8> struct HysteresisRods {
+template <typename T, int Capacity = default_rod_capacity> struct HysteresisRods {
   static_assert(Capacity > 0 && Capacity <= 32, "1 to 32 rods");
   bool enabled = false;              //!< include the rods
   int count = 0;                     //!< [-] rods in use, 0..Capacity
