@@ -66,6 +66,65 @@ TEST(HysteresisRodLimbs, TheFloatStateEquationAgreesWithTheDoubleOne) {
     }
 }
 
+namespace {
+
+constexpr long double kPiL = 3.141592653589793238462643383279502884L;
+
+// p = tan(π B_r/(2 B_s))/H_c [m/A] and u = π B/(2 B_s), in long double with the library's tan.
+template <typename T> long double paper_shape(const HysteresisRod<T>& r) {
+  const long double Br = r.remanence, Bs = r.saturation, Hc = r.coercivity;
+  return std::tan(kPiL * Br / (2 * Bs)) / Hc;
+}
+template <typename T> long double paper_angle(const HysteresisRod<T>& r, T B) {
+  return kPiL * static_cast<long double>(B) / (2 * static_cast<long double>(r.saturation));
+}
+
+// The state equation as the paper writes it (Gerhardt & Palo 2010, eqs. 20–21), in long double with the
+// library's tan and cos: dB/dt = (2 p B_s/π) cos²u ((H − H_opp)/(2 H_c))² Ḣ, H_opp = tan(u)/p − sgn(Ḣ) H_c.
+template <typename T> long double paper_flux_rate(const HysteresisRod<T>& r, T B, T H, T H_dot) {
+  const long double Bs = r.saturation, Hc = r.coercivity, p = paper_shape(r), u = paper_angle(r, B);
+  const long double H_opp = std::tan(u) / p - (H_dot > T(0) ? Hc : -Hc);
+  const long double bracket = (static_cast<long double>(H) - H_opp) / (2 * Hc);
+  const long double c = std::cos(u);
+  return 2 * p * Bs / kPiL * c * c * bracket * bracket * static_cast<long double>(H_dot);
+}
+
+// flux_rate against paper_flux_rate at B = b B_s and H = H_mid + f H_c, H_mid = tan(u)/p the field midway
+// between the limbs at this B: (H − H_opp)/(2 H_c) is (1 + f)/2 for Ḣ > 0 and (f − 1)/2 for Ḣ < 0, so
+// f = −1/2, 0, 1/2 put B strictly between the limbs with squared brackets 1/16, 1/4, 9/16 (f = 0:
+// H − H_opp = ±H_c). Within ulps·ε relative.
+template <typename T> void check_interior_flux_rates(const HysteresisRod<T>& r, double ulps) {
+  const HysteresisRodCoefficients<T> k = HysteresisRodCoefficients<T>::from(r);
+  const double eps = static_cast<double>(std::numeric_limits<T>::epsilon());
+  for (double b : {-0.4, -0.25, 0.0, 0.1, 0.4})
+    for (double f : {-0.5, 0.0, 0.5})
+      for (T H_dot : {T(2.5), T(-0.5)}) {
+        const T B = static_cast<T>(b * static_cast<double>(r.saturation));
+        const long double H_mid = std::tan(paper_angle(r, B)) / paper_shape(r);
+        const T H = static_cast<T>(H_mid + static_cast<long double>(f) * static_cast<long double>(r.coercivity));
+        const double expected = static_cast<double>(paper_flux_rate(r, B, H, H_dot));
+        DOUBLES_EQUAL(expected, static_cast<double>(k.flux_rate(B, H, H_dot)), ulps * eps * std::fabs(expected));
+      }
+}
+
+}  // namespace
+
+// Inside the loop the bracket ((H − H_opp)/(2 H_c))² is strictly between 0 and 1, the only place where its
+// exponent shows (on the limbs it is 0 or 1, so a bracket to the first power passes every limb check).
+// The expected rates are the paper's form in long double, not the firmware's rewriting
+// (H_rev cos u − sin u/p)² with its polynomial sine and cosine. The rewriting cancels H_rev cos u against
+// sin u/p, which at these points amplifies the rounding of the difference up to four times: hence 8 ε in
+// double (16 ε in float).
+TEST(HysteresisRodLimbs, BetweenTheLimbsTheStateEquationIsThePapersWithTheBracketSquared) {
+  check_interior_flux_rates(rod_of(1.59, 0.35, 0.73), 8.0);
+  HysteresisRod<float> rf;
+  rf.volume = 1e-6f;
+  rf.coercivity = 1.59f;
+  rf.remanence = 0.35f;
+  rf.saturation = 0.73f;
+  check_interior_flux_rates(rf, 16.0);
+}
+
 TEST_GROUP(HysteresisRodLoop){};
 
 // Table 2 of Gerhardt & Palo 2016: H = 20 sin(2π t) A/m, steady loop areas 4.312 and 0.0448 J/m³; the
