@@ -4,6 +4,8 @@
 //   spin-down: about the major axis, perpendicular to B, with n rods in the spin plane, ω falls linearly
 //     at n V A/(2π I), A the steady loop area at the field's H amplitude (hysteresis_loop.hpp);
 //   eddy currents: the rate perpendicular to B decays as e^(−t/τ), τ = I/(m |B|²), the parallel rate stays;
+//     with an anisotropic tensor, a spin about a body axis perpendicular to B decays, stays or slows by the
+//     turned angle as the tensor's place in B × (M dB/dt) says;
 // and the same checks fail when either model's torque has the wrong sign.
 #include <cmath>
 #include <cstdint>
@@ -164,6 +166,78 @@ TEST(PassiveMagnetic, TheEddyDecayCheckFailsWhenTheEddyTorqueHasTheWrongSign) {
   const Vec3<double> w_O = sim.C_OB() * sim.omega_BN_B();
   const double expected = std::hypot(0.1, 0.2) * std::exp(-100.0 / tau);
   CHECK(std::fabs(std::hypot(w_O(0), w_O(2)) - expected) > expected);  // grows instead
+}
+
+// An anisotropic eddy tensor in the held field, J = I·1 (no gyroscopic coupling), the body spinning about
+// x at ω ⊥ B: after turning by θ, B_B = b (0, cos θ, −sin θ) stays in the y–z plane and, the field being
+// fixed in inertial space, dB_B/dt = −ω × B_B = ω b (0, −sin θ, −cos θ), with no x component. The torque
+// is N = B_B × (M dB_B/dt) and I dω/dt = N:
+//   M = diag(0, m, m): M Ḃ = m Ḃ, N = m B × (B × ω) = −m b² ω: ω = ω0 e^(−t/τ), τ = I/(m b²);
+//   M = diag(m, 0, 0): M Ḃ = 0: ω = ω0;
+//   M = diag(0, m, 0): M Ḃ = −m ω b sin θ ŷ, N = −m b² ω sin²θ x̂; with dθ/dt = ω, I dω/dθ = −m b² sin²θ:
+//     ω(θ) = ω0 − (m b²/I)(θ/2 − sin 2θ/4).
+// Each N is along x, so ω stays along x. M in the wrong place fails: M (B × Ḃ) = −b² M ω gives no
+// decay, a decay, no slowing; (M B) × Ḃ agrees in the first two but gives −m b² ω cos²θ x̂ in the third,
+// ω0 − (m b²/I)(θ/2 + sin 2θ/4).
+namespace {
+constexpr double kEddyI = 0.02;  // [kg m^2] J = I·1
+constexpr double kEddyW0 = 0.2;  // [rad/s] ω(0) along body x
+
+attsim::SimulatorParams<double> eddy_spin_about_x() {
+  return held_field(Vec3<double>(kEddyI, kEddyI, kEddyI), Vec3<double>(kEddyW0, 0, 0), 0.01);
+}
+
+Eddy eddy_diag(double mx, double my, double mz) {
+  Eddy eddy;
+  eddy.enabled = true;
+  eddy.M = Vec3<double>(mx, my, mz).asDiagonal();
+  return eddy;
+}
+}  // namespace
+
+TEST(PassiveMagnetic, AnEddyTensorAcrossTheSpinAxisDampsTheSpinWithTimeConstantIOverMBSquared) {
+  const attsim::SimulatorParams<double> p = eddy_spin_about_x();
+  const double b = field_magnitude(p), tau = 50.0, m = kEddyI / (tau * b * b);
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(p, eddy_diag(0, m, m)) == Status::ok);
+  CHECK(sim.step(10000) == Status::ok);  // 100 s = 2 τ
+  const Vec3<double> w = sim.omega_BN_B();
+  DOUBLES_EQUAL(kEddyW0 * std::exp(-100.0 / tau), w(0), 1e-11);
+  DOUBLES_EQUAL(0.0, w(1), 1e-12);
+  DOUBLES_EQUAL(0.0, w(2), 1e-12);
+}
+
+TEST(PassiveMagnetic, AnEddyTensorAlongTheSpinAxisAloneLeavesTheSpinUntouched) {
+  const attsim::SimulatorParams<double> p = eddy_spin_about_x();
+  const double b = field_magnitude(p), m = kEddyI / (50.0 * b * b);  // as strong as above
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(p, eddy_diag(m, 0, 0)) == Status::ok);
+  CHECK(sim.step(10000) == Status::ok);
+  const Vec3<double> w = sim.omega_BN_B();
+  DOUBLES_EQUAL(kEddyW0, w(0), 1e-12);
+  DOUBLES_EQUAL(0.0, w(1), 1e-12);
+  DOUBLES_EQUAL(0.0, w(2), 1e-12);
+}
+
+// θ is read from the attitude (body y in the orbital frame is (0, cos θ, sin θ)), unwrapped every 0.5 s.
+TEST(PassiveMagnetic, AnEddyTensorAlongOneTransverseAxisSlowsTheSpinBySineSquaredOfTheTurnedAngle) {
+  const attsim::SimulatorParams<double> p = eddy_spin_about_x();
+  const double b = field_magnitude(p), k = 0.005, m = k * kEddyI / (b * b);  // k = m b²/I [1/s]
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(p, eddy_diag(0, m, 0)) == Status::ok);
+  double theta = 0.0, phi_prev = 0.0;
+  for (int n = 0; n < 160; ++n) {  // 80 s, over two turns
+    CHECK(sim.step(50) == Status::ok);
+    const attsim::Mat3<double> C = sim.C_OB();
+    const double phi = std::atan2(C(2, 1), C(1, 1));
+    theta += std::remainder(phi - phi_prev, 2.0 * M_PI);
+    phi_prev = phi;
+    const Vec3<double> w = sim.omega_BN_B();
+    DOUBLES_EQUAL(kEddyW0 - k * (theta / 2.0 - std::sin(2.0 * theta) / 4.0), w(0), 1e-11);
+    DOUBLES_EQUAL(0.0, w(1), 1e-12);
+    DOUBLES_EQUAL(0.0, w(2), 1e-12);
+  }
+  CHECK(theta > 4.0 * M_PI);
 }
 
 // Default B(0): the limb of the initial sign of Ḣ at the initial H. A rod along x on a body turning
