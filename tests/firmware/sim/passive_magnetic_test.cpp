@@ -296,6 +296,36 @@ TEST(PassiveMagnetic, InvalidRodsOrEddyTensorsAreRejectedAndChangeNothing) {
   LONGS_EQUAL(3u, sim.ticks());
 }
 
+// A tensor is indefinite when it has a negative eigenvalue. Each of these has one, and each has every
+// leading principal minor (M_xx, the upper 2×2 determinant, det M) zero, so only the other principal
+// minors can see it: diag(0, 0, −1) (eigenvalue −1, only M_zz < 0); [[0,0,1],[0,0,0],[1,0,0]]
+// (eigenvalues ±1, 0; only M_xx M_zz − M_xz² < 0); and the (y, z) block [[1,2],[2,1]] (eigenvalues 3, −1;
+// only M_yy M_zz − M_yz² < 0).
+TEST(PassiveMagnetic, AnEddyTensorWithANegativeEigenvalueIsRefusedWhicheverPrincipalMinorShowsIt) {
+  Eddy eddy;
+  eddy.M << 0, 0, 0, 0, 0, 0, 0, 0, -1;
+  CHECK(eddy.validate() == Status::indefinite_eddy_tensor);
+  eddy.M << 0, 0, 1, 0, 0, 0, 1, 0, 0;
+  CHECK(eddy.validate() == Status::indefinite_eddy_tensor);
+  eddy.M << 0, 0, 0, 0, 1, 2, 0, 2, 1;
+  CHECK(eddy.validate() == Status::indefinite_eddy_tensor);
+  attsim::Simulator<double, Passive> sim;
+  CHECK(sim.init(held_field(Vec3<double>(0.01, 0.01, 0.02), Vec3<double>(0, 0, 1.0), 0.01), eddy) ==
+        Status::indefinite_eddy_tensor);
+}
+
+// Semi-definite but singular tensors have no negative eigenvalue and are valid: diag(1, 0, 0) and v vᵀ
+// with v = (0.3, −0.7, 1.1) (eigenvalues |v|², 0, 0). Every minor of v vᵀ above order one is zero, which
+// rounding can make a few ulps negative (on x86-64: M_yy M_zz − M_yz² and det M); the check allows for it.
+TEST(PassiveMagnetic, ASingularSemiDefiniteEddyTensorIsAccepted) {
+  Eddy eddy;
+  eddy.M << 1, 0, 0, 0, 0, 0, 0, 0, 0;
+  CHECK(eddy.validate() == Status::ok);
+  const Vec3<double> v(0.3, -0.7, 1.1);
+  eddy.M = v * v.transpose();
+  CHECK(eddy.validate() == Status::ok);
+}
+
 // Rods with the same axis, loop and initial flux density follow one B(t) and are evaluated once for the
 // group (torques/hysteresis_rods.hpp). Physically two such rods are one rod of their total volume: a
 // tumbling body turns the same with either, and both rods of the pair keep the single rod's state.
