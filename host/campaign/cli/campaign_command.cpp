@@ -85,11 +85,12 @@ std::vector<std::pair<std::string, std::string>> plot_columns(const CampaignSpec
 
 /// `--rerun K -o run.csv`: run K again, its trajectory to the CSV, its summary row to standard output.
 void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionPlan& plan, const SummaryTable& table) {
-  if (o.rerun < 0 || static_cast<std::uint64_t>(o.rerun) >= spec.runs) {
-    fail(kVerb, "--rerun " + std::to_string(o.rerun) + ": the campaign has runs 0 to " + std::to_string(spec.runs - 1));
+  const long long given = *o.rerun;
+  if (given < 0 || static_cast<std::uint64_t>(given) >= spec.runs) {
+    fail(kVerb, "--rerun " + std::to_string(given) + ": must be a run index 0 to " + std::to_string(spec.runs - 1));
   }
   if (o.output.empty()) fail(kVerb, "--rerun needs -o FILE.csv for the run's trajectory");
-  const auto k = static_cast<std::uint64_t>(o.rerun);
+  const auto k = static_cast<std::uint64_t>(given);
   const std::vector<double> drawn = plan.draw(k);
   const host::LoadResult r = plan.scenario(drawn, spec.scenario_path + " (run " + std::to_string(k) + ")");
   if (!r.ok()) fail(kVerb, "run " + std::to_string(k) + " is invalid: " + r.error);
@@ -187,7 +188,7 @@ void run_campaign(const CampaignOptions& o) {
   const std::optional<DispersionPlan> plan = DispersionPlan::make(spec, scenario_bytes, error);
   if (!plan) fail_all(error);
   const SummaryTable table(plan->columns(), spec.metrics);
-  if (o.rerun >= 0) {
+  if (o.rerun) {
     if (root) rerun(o, spec, *plan, table);
     return;
   }

@@ -2,6 +2,7 @@
 // main.cpp maps the command line onto the options; a verb that fails ends through fail() (cli_support.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace attsim::cli {
@@ -13,7 +14,7 @@ struct CampaignOptions {
   unsigned threads = 0;     //!< 0: one per core (one per rank under MPI)
   bool resume = false;
   std::string runs;         //!< "A:B"
-  long long rerun = -1;     //!< K, or −1
+  std::optional<long long> rerun;  //!< --rerun K as given (a negative K is refused), or none
   bool quiet = false;
   bool no_plot = false;
 };

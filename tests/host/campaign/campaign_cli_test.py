@@ -3,9 +3,9 @@
 
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
-Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rods, invalid_runs, bad_file (with
---file), help. Every comparison of summary.csv is byte for byte against a --threads 1 run of the same
-campaign made by the case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
+Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rerun_bad_index, rods, invalid_runs,
+bad_file (with --file), help. Every comparison of summary.csv is byte for byte against a --threads 1 run of
+the same campaign made by the case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
 """
 import argparse
 import csv
@@ -222,6 +222,19 @@ def case_rerun(args):
         angle = quaternion_angle_to_radial_deg(*(float(last[c]) for c in ["qw", "qx", "qy", "qz"]))
         check(abs(angle - float(r["final_angle_deg"])) < 1e-9, f"run {r['index']}: final angle {r['final_angle_deg']} vs {angle} from the CSV")
         check(float(last["t"]) == 600.0, "stop_when_settled = false runs to the end")
+
+
+def case_rerun_bad_index(args):
+    # A run index outside 0 .. runs - 1, negative ones included, is refused before anything is written.
+    out = fresh(os.path.join(args.work, "rerun-bad"))
+    os.makedirs(out)
+    for k in ["-5", "-1", "40"]:
+        traj = os.path.join(out, f"run{k}.csv")
+        p = run(args, [args.attsim, "campaign", os.path.join(args.src, "dispersed.toml"), "--rerun", k, "-o", traj],
+                expect=1)
+        check(p.stderr.strip() == f"attsim campaign: --rerun {k}: must be a run index 0 to 39",
+              f"--rerun {k}: {p.stderr.strip()}")
+        check(not os.path.exists(traj), f"--rerun {k} wrote {traj}")
 
 
 def case_rods(args):
