@@ -142,11 +142,17 @@ void add_verbs(CLI::App& app) {
                             run_campaign, [](CLI::App& sub, CampaignOptions& o) {
     sub.add_option("campaign", o.file, "Campaign file (TOML)")->required();
     sub.add_option("-o,--output", o.output, "Output directory (default out/campaign); with --rerun, the run's CSV");
-    sub.add_option("--threads", o.threads, "Worker threads (default: one per core; one per rank under MPI)")
-        ->check(CLI::Range(1u, 4096u));
-    sub.add_flag("--resume", o.resume, "Run only what the output directory lacks (refused if the files changed)");
-    sub.add_option("--runs", o.runs, "Only runs A to B-1, as A:B");
-    sub.add_option("--rerun", o.rerun, "Run K again: its trajectory to -o FILE.csv, its summary row to stdout");
+    CLI::Option* threads =
+        sub.add_option("--threads", o.threads, "Worker threads (default: one per core; one per rank under MPI)")
+            ->check(CLI::Range(1u, 4096u));
+    CLI::Option* resume =
+        sub.add_flag("--resume", o.resume, "Run only what the output directory lacks (refused if the files changed)");
+    CLI::Option* runs = sub.add_option("--runs", o.runs, "Only runs A to B-1, as A:B");
+    // One run into one file: the options that select and spread a campaign's runs mean nothing there.
+    sub.add_option("--rerun", o.rerun, "Run K again: its trajectory to -o FILE.csv, its summary row to stdout")
+        ->excludes(runs)
+        ->excludes(resume)
+        ->excludes(threads);
     sub.add_flag("-q,--quiet", o.quiet, "No progress bar");
     sub.add_flag("--no-plot", o.no_plot, "Do not draw summary.png");
   });

@@ -3,9 +3,10 @@
 
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
-Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rerun_bad_index, rods, invalid_runs,
-bad_file (with --file), help. Every comparison of summary.csv is byte for byte against a --threads 1 run of
-the same campaign made by the case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
+Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rerun_bad_index, rerun_conflicts,
+rods, invalid_runs, bad_file (with --file), help. Every comparison of summary.csv is byte for byte against a
+--threads 1 run of the same campaign made by the case itself. Exit status 0 when the case holds, 1 with a
+one-line reason otherwise.
 """
 import argparse
 import csv
@@ -235,6 +236,21 @@ def case_rerun_bad_index(args):
         check(p.stderr.strip() == f"attsim campaign: --rerun {k}: must be a run index 0 to 39",
               f"--rerun {k}: {p.stderr.strip()}")
         check(not os.path.exists(traj), f"--rerun {k} wrote {traj}")
+
+
+def case_rerun_conflicts(args):
+    # --runs, --resume and --threads mean nothing to one rerun: each is refused with it, naming the pair.
+    out = fresh(os.path.join(args.work, "rerun-conflicts"))
+    os.makedirs(out)
+    traj = os.path.join(out, "run1.csv")
+    for extra in [["--runs", "7:30"], ["--resume"], ["--threads", "3"]]:
+        cmd = [args.attsim, "campaign", os.path.join(args.src, "dispersed.toml"), "--rerun", "1", "-o", traj, *extra]
+        p = run(args, cmd, expect=None)
+        check(p.returncode != 0, f"--rerun with {extra[0]}: exit 0")
+        lines = p.stderr.strip().splitlines()
+        check(len(lines) == 1 and extra[0] in lines[0] and "--rerun" in lines[0] and "excludes" in lines[0],
+              f"--rerun with {extra[0]}: stderr {lines}")
+        check(not os.path.exists(traj), f"--rerun with {extra[0]} wrote {traj}")
 
 
 def case_rods(args):
