@@ -19,7 +19,8 @@ std::string run_row(const CampaignWork& w, std::uint64_t index, const std::atomi
     out.status = RunStatus::invalid;
     out.detail = r.error;
   } else {
-    out = run_scenario(*r.scenario, w.spec.settle, stop);
+    out = run_scenario(*r.scenario, w.spec.settle,
+                       [stop] { return stop != nullptr && stop->load(std::memory_order_relaxed); });
   }
   return w.table.row(index, out, drawn);
 }

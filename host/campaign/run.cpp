@@ -61,7 +61,7 @@ namespace {
 
 /// run_scenario on simulator type Sim.
 template <typename Sim>
-RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const StopRequest& stop,
                     const ReportObserver& observe) {
   RunOutcome out;
   Sim sim;
@@ -79,8 +79,7 @@ RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const std
                 host::rotation_to_field_rad(r.omega_BN_B, r.B_B));
     energy.add(r.energy_defined, r.energy_J);
     if (k == reports || (settle.stop_when_settled && tracker.settled_for_window())) break;
-    const host::SpanResult span =
-        host::step_span(sim, per, [stop] { return stop != nullptr && stop->load(std::memory_order_relaxed); });
+    const host::SpanResult span = host::step_span(sim, per, [&stop] { return stop && stop(); });
     out.steps += span.steps;
     if (span.stopped) {
       out.status = RunStatus::interrupted;
@@ -94,7 +93,7 @@ RunOutcome run_with(const host::Scenario& s, const SettleSpec& settle, const std
 }
 
 template <typename T>
-RunOutcome run_as(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+RunOutcome run_as(const host::Scenario& s, const SettleSpec& settle, const StopRequest& stop,
                   const ReportObserver& observe) {
   return host::with_scenario_simulator<T>(
       s, [&](auto tag) { return run_with<typename decltype(tag)::type>(s, settle, stop, observe); });
@@ -102,7 +101,7 @@ RunOutcome run_as(const host::Scenario& s, const SettleSpec& settle, const std::
 
 }  // namespace
 
-RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const StopRequest& stop,
                         const ReportObserver& observe) {
   return s.run.scalar == host::Scalar::float32 ? run_as<float>(s, settle, stop, observe)
                                                : run_as<double>(s, settle, stop, observe);

@@ -9,7 +9,6 @@
 // interrupted.
 #pragma once
 
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -63,10 +62,13 @@ RunOutcome& firmware_failure(RunOutcome& out, Status s, double t_s);
 /// Sees the simulator's report at every report of a run, time 0 included.
 using ReportObserver = std::function<void(const host::RunReport& r)>;
 
+/// Whether the run is to stop now (a campaign's stop flag, or the process's interrupt signal).
+using StopRequest = std::function<bool()>;
+
 /// Runs the scenario in its scalar on its simulator (scenario/scenario_simulator.hpp, compiled in run.cpp
-/// only); `stop` (may be null) is polled between step calls (scenario/step_span.hpp); `observe` (may be
+/// only); `stop` (may be empty) is asked between step calls (scenario/step_span.hpp); `observe` (may be
 /// empty) sees every report.
-RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const std::atomic<bool>* stop,
+RunOutcome run_scenario(const host::Scenario& s, const SettleSpec& settle, const StopRequest& stop,
                         const ReportObserver& observe = {});
 
 }  // namespace attsim::campaign

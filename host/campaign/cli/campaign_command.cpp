@@ -98,8 +98,11 @@ void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionP
   if (!file.open(o.output)) fail(kVerb, file.error());
   const host::Scenario& sc = *r.scenario;
   write_trajectory_header(file.stream(), sc.passive.rods.enabled ? sc.passive.rods.count : 0);
-  const RunOutcome out = run_scenario(sc, spec.settle, nullptr,
-                                     [&](const host::RunReport& report) { write_trajectory_row(file.stream(), report); });
+  const RunOutcome out =
+      run_scenario(sc, spec.settle, [] { return interrupt_signal() != 0; },
+                   [&](const host::RunReport& report) { write_trajectory_row(file.stream(), report); });
+  // Stopped or not, a signal leaves run.csv as it was: the temporary goes with `file` as fail() unwinds.
+  fail_if_interrupted(kVerb, "nothing was written (" + o.output + " left as it was)");
   if (!file.commit()) fail(kVerb, file.error());
   std::printf("%s\n%s\n", table.header().c_str(), table.row(k, out, drawn).c_str());
   std::fflush(stdout);

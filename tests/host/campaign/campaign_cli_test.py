@@ -4,9 +4,9 @@
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
 Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rerun_bad_index, rerun_conflicts,
-rods, invalid_runs, bad_file (with --file), help. Every comparison of summary.csv is byte for byte against a
---threads 1 run of the same campaign made by the case itself. Exit status 0 when the case holds, 1 with a
-one-line reason otherwise.
+rerun_interrupt, rods, invalid_runs, bad_file (with --file), help. Every comparison of summary.csv is byte for
+byte against a --threads 1 run of the same campaign made by the case itself. Exit status 0 when the case
+holds, 1 with a one-line reason otherwise.
 """
 import argparse
 import csv
@@ -251,6 +251,41 @@ def case_rerun_conflicts(args):
         check(len(lines) == 1 and extra[0] in lines[0] and "--rerun" in lines[0] and "excludes" in lines[0],
               f"--rerun with {extra[0]}: stderr {lines}")
         check(not os.path.exists(traj), f"--rerun with {extra[0]} wrote {traj}")
+
+
+def case_rerun_interrupt(args):
+    # SIGINT or SIGTERM in the middle of a rerun (of 10^7 steps, far longer than the test): exit 128 +
+    # signal, the last stderr line says so and that nothing was written, run.csv keeps its old bytes, no
+    # temporary is left and no summary row is printed.
+    d = fresh(os.path.join(args.work, "rerun-interrupt"))
+    os.makedirs(d)
+    with open(os.path.join(d, "long.toml"), "w") as f:
+        f.write(read(os.path.join(args.src, "base.toml")).replace("duration = 600.0", "duration = 1.0e6"))
+    name = os.path.join(d, "long_campaign.toml")
+    with open(name, "w") as f:
+        f.write('[campaign]\nscenario = "long.toml"\nruns = 2\nseed = 3\n[settle]\nstop_when_settled = false\n'
+                '[[dispersion]]\nkey = "initial.rate_rel[0]"\ndistribution = "normal"\nsigma = 1e-3\n')
+    for sig in [signal.SIGINT, signal.SIGTERM]:
+        traj = os.path.join(d, "run.csv")
+        with open(traj, "w") as f:
+            f.write("the previous bytes\n")
+        p = subprocess.Popen([args.attsim, "campaign", name, "--rerun", "1", "-o", traj],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        partial = lambda: [n for n in os.listdir(d) if n.startswith(".run.csv.partial-")]
+        deadline = time.time() + 60
+        while time.time() < deadline and p.poll() is None:  # signal once rows are being written
+            if any(os.path.getsize(os.path.join(d, n)) > 4096 for n in partial()):
+                break
+            time.sleep(0.005)
+        check(p.poll() is None, f"the rerun ended (exit {p.returncode}) before it could be interrupted")
+        p.send_signal(sig)
+        out, err = p.communicate(timeout=60)
+        check(p.returncode == 128 + sig, f"{sig.name}: exit {p.returncode}, expected {128 + sig}; {err.strip()}")
+        last = err.strip().splitlines()[-1] if err.strip() else ""
+        check(last.startswith(f"attsim campaign: interrupted by {sig.name}; nothing was written"),
+              f"{sig.name}: last stderr line {last!r}")
+        check(read(traj) == "the previous bytes\n", f"{sig.name}: run.csv was replaced")
+        check(partial() == [] and out == "", f"{sig.name}: temporaries {partial()}, stdout {out!r}")
 
 
 def case_rods(args):
