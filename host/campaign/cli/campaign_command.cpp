@@ -266,13 +266,15 @@ void run_campaign(const CampaignOptions& o) {
     fail_if_interrupted(kVerb, counts + "; --resume runs the rest");
     fail(kVerb, "interrupted on another rank; " + counts + "; --resume runs the rest", kExitInterrupted);
   }
+  bool plotted = false;
   if (!o.no_plot && !c.rows.empty()) {
     std::string note;
     const std::string csv = (fs::path(dir) / "summary.csv").string();
-    if (!draw_plot("campaign_summary.py", csv, (fs::path(dir) / "summary.png").string(), note)) {
-      std::fprintf(stderr, "attsim campaign: %s\n", note.c_str());
-    }
+    plotted = draw_plot("campaign_summary.py", csv, (fs::path(dir) / "summary.png").string(), note);
+    if (!plotted && interrupt_signal() == 0) std::fprintf(stderr, "attsim campaign: %s\n", note.c_str());
   }
+  const std::string written = "; written: summary.csv, manifest.json";
+  fail_if_interrupted(kVerb, counts + written + (plotted ? ", summary.png" : " (no plot)"));
   std::printf("attsim campaign: %s\n", counts.c_str());
   std::fflush(stdout);
 }

@@ -3,10 +3,10 @@
 
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
-Cases: threads, splits, mpi (with --np), resume_refused, interrupt, rerun, rerun_bad_index, rerun_conflicts,
-rerun_interrupt, rods, invalid_runs, bad_file (with --file), help. Every comparison of summary.csv is byte for
-byte against a --threads 1 run of the same campaign made by the case itself. Exit status 0 when the case
-holds, 1 with a one-line reason otherwise.
+Cases: threads, splits, mpi (with --np), resume_refused, interrupt, plot_interrupt, rerun, rerun_bad_index,
+rerun_conflicts, rerun_interrupt, rods, invalid_runs, bad_file (with --file), help. Every comparison of
+summary.csv is byte for byte against a --threads 1 run of the same campaign made by the case itself. Exit
+status 0 when the case holds, 1 with a one-line reason otherwise.
 """
 import argparse
 import csv
@@ -166,6 +166,39 @@ def case_interrupt(args):
     check(len(rows(os.path.join(out, "summary.csv"))) == recorded, "summary.csv holds what the manifest says")
     campaign(args, "interrupt.toml", out, "--resume", "--threads", "2")
     same_summary(args, out, ref, "interrupted, then resumed")
+
+
+def case_plot_interrupt(args):
+    # SIGINT or SIGTERM while summary.png is drawn (by a stand-in interpreter that waits, named by
+    # ATTSIM_PYTHON): exit 128 + signal, and the last stderr line says what was written; no success line.
+    d = fresh(os.path.join(args.work, "plot-interrupt"))
+    os.makedirs(d)
+    started = os.path.join(d, "plot-started")
+    python = os.path.join(d, "slow_python")
+    with open(python, "w") as f:
+        f.write("#!/usr/bin/python3\nimport os, time\nopen(os.environ['PLOT_STARTED'], 'w').close()\ntime.sleep(60)\n")
+    os.chmod(python, 0o755)
+    env = dict(os.environ, ATTSIM_PYTHON=python, PLOT_STARTED=started)
+    for sig in [signal.SIGINT, signal.SIGTERM]:
+        out = os.path.join(d, "out-" + sig.name)
+        if os.path.exists(started):
+            os.remove(started)
+        p = subprocess.Popen([args.attsim, "campaign", os.path.join(args.src, "dispersed.toml"), "-o", out, "-q",
+                              "--runs", "0:4", "--threads", "1"],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        deadline = time.time() + 60
+        while time.time() < deadline and p.poll() is None and not os.path.exists(started):
+            time.sleep(0.005)
+        check(p.poll() is None and os.path.exists(started), f"the plot did not start (exit {p.returncode})")
+        p.send_signal(sig)
+        stdout, err = p.communicate(timeout=60)
+        what = f"{sig.name} in the plot"
+        check(p.returncode == 128 + sig, f"{what}: exit {p.returncode}, expected {128 + sig}; {err.strip()}")
+        last = err.strip().splitlines()[-1] if err.strip() else ""
+        check(last == f"attsim campaign: interrupted by {sig.name}; 4 of 40 runs recorded (0 not ok) in {out}; "
+                      "written: summary.csv, manifest.json (no plot)", f"{what}: last stderr line {last!r}")
+        check(stdout == "" and len(rows(os.path.join(out, "summary.csv"))) == 4,
+              f"{what}: stdout {stdout!r}, or summary.csv not written")
 
 
 def quaternion_angle_to_radial_deg(qw, qx, qy, qz):
