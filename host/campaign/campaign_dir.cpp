@@ -2,6 +2,7 @@
 #include "campaign/campaign_dir.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -142,30 +143,56 @@ bool write_manifest(const std::string& dir, const Manifest& m, std::string& erro
 
 namespace {
 
-/// The string value of "key": "…" in our own manifest's JSON (hex digests need no unescaping).
+/// The character a JSON escape \c stands for (those cli::json_string writes but \u), or 0.
+char json_unescaped(char c) {
+  switch (c) {
+    case '"': return '"';
+    case '\\': return '\\';
+    case 'n': return '\n';
+    case 't': return '\t';
+    case 'r': return '\r';
+    default: return 0;
+  }
+}
+
+/// The string value of "key": "…" in our own manifest's JSON, unescaped as cli::json_string escapes.
 bool json_string_value(const std::string& text, const std::string& key, std::string& value) {
   const std::string pattern = "\"" + key + "\": \"";
   const std::size_t at = text.find(pattern);
   if (at == std::string::npos) return false;
-  const std::size_t begin = at + pattern.size(), end = text.find('"', begin);
-  if (end == std::string::npos) return false;
-  value = text.substr(begin, end - begin);
-  return true;
+  value.clear();
+  for (std::size_t i = at + pattern.size(); i < text.size(); ++i) {
+    if (text[i] == '"') return true;
+    if (text[i] != '\\' || i + 1 >= text.size()) {
+      value += text[i];
+    } else if (text[i + 1] == 'u' && i + 5 < text.size()) {  // \u00XX: a control character
+      value += static_cast<char>(std::strtol(text.substr(i + 2, 4).c_str(), nullptr, 16));
+      i += 5;
+    } else if (const char c = json_unescaped(text[i + 1])) {
+      value += c;
+      ++i;
+    } else {
+      return false;
+    }
+  }
+  return false;
 }
 
 }  // namespace
 
-bool read_manifest_hashes(const std::string& dir, std::string& campaign_sha256, std::string& scenario_sha256,
-                          std::string& error) {
+bool read_manifest_identity(const std::string& dir, Manifest& recorded, std::string& error) {
   const fs::path p = fs::path(dir) / "manifest.json";
   std::error_code ec;
   if (!fs::exists(p, ec)) return false;
   std::ifstream in(p, std::ios::binary);
   std::ostringstream buf;
   buf << in.rdbuf();
-  if (!json_string_value(buf.str(), "campaign_sha256", campaign_sha256) ||
-      !json_string_value(buf.str(), "scenario_sha256", scenario_sha256)) {
-    error = p.string() + ": not a campaign manifest (no campaign_sha256 / scenario_sha256)";
+  const std::string text = buf.str();
+  if (!json_string_value(text, "campaign_file", recorded.campaign_file) ||
+      !json_string_value(text, "campaign_sha256", recorded.campaign_sha256) ||
+      !json_string_value(text, "scenario_file", recorded.scenario_file) ||
+      !json_string_value(text, "scenario_sha256", recorded.scenario_sha256)) {
+    error = p.string() + ": not a campaign manifest (no campaign_file, scenario_file and their SHA-256)";
     return false;
   }
   return true;

@@ -68,10 +68,9 @@ struct Manifest {
 /// Writes dir/manifest.json whole; false (error set) on failure.
 bool write_manifest(const std::string& dir, const Manifest& m, std::string& error);
 
-/// The two hashes recorded in dir/manifest.json; false when there is none (error empty) or it is
-/// unreadable (error set).
-bool read_manifest_hashes(const std::string& dir, std::string& campaign_sha256, std::string& scenario_sha256,
-                          std::string& error);
+/// What dir/manifest.json says the campaign is: its two files and their hashes, set in `recorded`;
+/// false when there is none (error empty) or it is unreadable (error set).
+bool read_manifest_identity(const std::string& dir, Manifest& recorded, std::string& error);
 
 /// Writes dir/summary.csv whole: the header, then the rows in run order.
 bool write_summary(const std::string& dir, const std::string& header, const ShardContents& c, std::string& error);

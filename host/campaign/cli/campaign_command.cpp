@@ -108,6 +108,33 @@ void rerun(const CampaignOptions& o, const CampaignSpec& spec, const DispersionP
   std::fflush(stdout);
 }
 
+/// Whether paths a and b name one file: the same path, or two paths to one file.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::path(a).lexically_normal() == fs::path(b).lexically_normal() || fs::equivalent(a, b, ec);
+}
+
+/// Why the campaign `recorded` in dir is not the one `now` describes (another campaign file, or its file
+/// or base scenario edited since), or empty when it is this one.
+std::string not_this_campaign(const std::string& dir, const Manifest& recorded, const Manifest& now) {
+  const auto sha = [](const std::string& then_hex, const std::string& now_hex) {
+    return "SHA-256 " + then_hex.substr(0, 12) + "… then, " + now_hex.substr(0, 12) + "… now";
+  };
+  if (recorded.campaign_sha256 != now.campaign_sha256) {
+    if (!same_file(recorded.campaign_file, now.campaign_file)) {
+      return dir + " holds a different campaign (" + recorded.campaign_file + ", not " + now.campaign_file +
+             "): not resumed; choose another -o";
+    }
+    return dir + " holds a campaign whose file differed (" + now.campaign_file + " has changed since; " +
+           sha(recorded.campaign_sha256, now.campaign_sha256) + "): not resumed";
+  }
+  if (recorded.scenario_sha256 != now.scenario_sha256) {
+    return dir + " holds a campaign whose base scenario differed (" + now.scenario_file + " has changed since; " +
+           sha(recorded.scenario_sha256, now.scenario_sha256) + "): not resumed";
+  }
+  return "";
+}
+
 /// Rank 0: checks DIR against the campaign, writes the manifest, returns the runs to do in [a, b).
 std::vector<std::uint64_t> prepare(const CampaignOptions& o, const std::string& dir, const Manifest& base_manifest,
                                    const SummaryTable& table, std::pair<std::uint64_t, std::uint64_t> range,
@@ -118,21 +145,12 @@ std::vector<std::uint64_t> prepare(const CampaignOptions& o, const std::string& 
     error = dir + ": cannot create the output directory (" + ec.message() + ")";
     return {};
   }
-  std::string c_sha, s_sha;
-  const bool had = read_manifest_hashes(dir, c_sha, s_sha, error);
+  Manifest recorded;
+  const bool had = read_manifest_identity(dir, recorded, error);
   if (!error.empty()) return {};
   if (had) {
-    if (c_sha != base_manifest.campaign_sha256) {
-      error = dir + " holds a campaign whose file differed (" + base_manifest.campaign_file + " has changed since; SHA-256 " +
-              c_sha.substr(0, 12) + "… then, " + base_manifest.campaign_sha256.substr(0, 12) + "… now): not resumed";
-      return {};
-    }
-    if (s_sha != base_manifest.scenario_sha256) {
-      error = dir + " holds a campaign whose base scenario differed (" + base_manifest.scenario_file +
-              " has changed since; SHA-256 " + s_sha.substr(0, 12) + "… then, " + base_manifest.scenario_sha256.substr(0, 12) +
-              "… now): not resumed";
-      return {};
-    }
+    error = not_this_campaign(dir, recorded, base_manifest);
+    if (!error.empty()) return {};
     if (!o.resume) {
       error = dir + " holds this campaign already: --resume runs what is missing, or choose another -o";
       return {};

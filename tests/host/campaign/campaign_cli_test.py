@@ -3,10 +3,10 @@
 
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
-Cases: threads, splits, mpi (with --np), resume_refused, interrupt, plot_interrupt, rerun, rerun_bad_index,
-rerun_conflicts, rerun_interrupt, rods, invalid_runs, bad_file (with --file), help. Every comparison of
-summary.csv is byte for byte against a --threads 1 run of the same campaign made by the case itself. Exit
-status 0 when the case holds, 1 with a one-line reason otherwise.
+Cases: threads, splits, mpi (with --np), resume_refused, resume_different_campaign, interrupt, plot_interrupt,
+rerun, rerun_bad_index, rerun_conflicts, rerun_interrupt, rods, invalid_runs, bad_file (with --file), help.
+Every comparison of summary.csv is byte for byte against a --threads 1 run of the same campaign made by the
+case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
 """
 import argparse
 import csv
@@ -142,6 +142,24 @@ def case_resume_refused(args):
     p = run(args, [args.attsim, "campaign", name, "-o", out, "-q", "--no-plot", "--resume"], expect=1)
     check("dispersed.toml" in p.stderr and "changed" in p.stderr, f"edited campaign file: {p.stderr.strip()}")
     check(len(rows(os.path.join(out, "summary.csv"))) == 5, "a refused resume leaves the results as they were")
+
+
+def case_resume_different_campaign(args):
+    # A DIR written by another campaign file is refused, naming the file its manifest records, with or
+    # without --resume; it is not taken for an edit of this file.
+    d = fresh(os.path.join(args.work, "different"))
+    os.makedirs(d)
+    for f in ["dispersed.toml", "rotation.toml", "base.toml"]:
+        shutil.copy(os.path.join(args.src, f), d)
+    out = os.path.join(d, "out")
+    first = os.path.join(d, "dispersed.toml")
+    run(args, [args.attsim, "campaign", first, "-o", out, "-q", "--no-plot", "--runs", "0:5"])
+    for extra in [["--resume"], []]:
+        p = run(args, [args.attsim, "campaign", os.path.join(d, "rotation.toml"), "-o", out, "-q", "--no-plot", *extra],
+                expect=1)
+        check("different campaign" in p.stderr and first in p.stderr and "changed" not in p.stderr,
+              f"another campaign file {extra}: {p.stderr.strip()}")
+    check(len(rows(os.path.join(out, "summary.csv"))) == 5, "a refused campaign leaves the results as they were")
 
 
 def case_interrupt(args):
