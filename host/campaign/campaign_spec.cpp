@@ -162,8 +162,8 @@ SettleSpec read_settle(const Table& t) {
     }
   }
   s.threshold_deg = t.number_opt("threshold_deg");
-  if (s.threshold_deg && !(*s.threshold_deg > 0.0 && *s.threshold_deg < 180.0)) {
-    t.fail(t.find("threshold_deg")->source(), t.key("threshold_deg"), "must be in (0, 180) [deg], got " + number_text(*s.threshold_deg));
+  if (s.threshold_deg && !(*s.threshold_deg > 0.0 && *s.threshold_deg <= 180.0)) {
+    t.fail(t.find("threshold_deg")->source(), t.key("threshold_deg"), "must be in (0, 180] [deg], got " + number_text(*s.threshold_deg));
   }
   s.window_s = t.number_opt("window_s");
   if (s.window_s && !(*s.window_s >= 0.0)) {

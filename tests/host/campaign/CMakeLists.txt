@@ -10,7 +10,8 @@ endforeach()
 if(TARGET attsim)
   set(driver ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_test.py)
   set(common --attsim $<TARGET_FILE:attsim> --src ${CMAKE_CURRENT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/work)
-  foreach(c threads splits resume_refused resume_different_campaign interrupt plot_interrupt rerun rerun_bad_index rerun_conflicts rerun_interrupt rods invalid_runs help)
+  foreach(c threads splits resume_refused resume_different_campaign interrupt plot_interrupt rerun rerun_bad_index
+            rerun_conflicts rerun_interrupt rods invalid_runs settle_threshold_180 help)
     add_test(NAME host_campaign_cli_${c} COMMAND /usr/bin/python3 ${driver} ${c} ${common})
   endforeach()
   # Three 100-run campaigns (~30 s under the sanitizers): a parallel ctest starts it among the first.

@@ -4,9 +4,9 @@
     campaign_cli_test.py CASE --attsim BIN --src DIR --work DIR [--mpiexec MPIRUN] [--np N] [--file F]
 
 Cases: threads, splits, mpi (with --np), resume_refused, resume_different_campaign, interrupt, plot_interrupt,
-rerun, rerun_bad_index, rerun_conflicts, rerun_interrupt, rods, invalid_runs, bad_file (with --file), help.
-Every comparison of summary.csv is byte for byte against a --threads 1 run of the same campaign made by the
-case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
+rerun, rerun_bad_index, rerun_conflicts, rerun_interrupt, rods, invalid_runs, settle_threshold_180, bad_file
+(with --file), help. Every comparison of summary.csv is byte for byte against a --threads 1 run of the same
+campaign made by the case itself. Exit status 0 when the case holds, 1 with a one-line reason otherwise.
 """
 import argparse
 import csv
@@ -386,6 +386,27 @@ def case_invalid_runs(args):
     m = json.loads(read(os.path.join(out, "manifest.json")))
     check(m["failed"] == len(expected_bad), "manifest: failed count")
     check(f"({len(expected_bad)} not ok)" in p.stdout, f"summary line: {p.stdout.strip()}")
+
+
+def case_settle_threshold_180(args):
+    # [settle] threshold_deg takes (0, 180], as a scenario's [settle] does: 180 runs (every run settles at
+    # once), 180.5 is refused in the same words.
+    d = fresh(os.path.join(args.work, "threshold"))
+    os.makedirs(d)
+    base = os.path.join(args.src, "base.toml")
+    for threshold, expect in [("180.0", 0), ("180.5", 1)]:
+        name = os.path.join(d, f"threshold_{threshold}.toml")
+        with open(name, "w") as f:
+            f.write(f'[campaign]\nscenario = {json.dumps(base)}\nruns = 3\nseed = 1\n'
+                    f'[settle]\nthreshold_deg = {threshold}\nwindow_s = 60.0\n')
+        out = os.path.join(d, "out-" + threshold)
+        p = run(args, [args.attsim, "campaign", name, "-o", out, "-q", "--no-plot"], expect=expect)
+        if expect == 0:
+            check([r["settled"] for r in rows(os.path.join(out, "summary.csv"))] == ["1"] * 3,
+                  "threshold 180: every run settles")
+        else:
+            check("key 'settle.threshold_deg': must be in (0, 180] [deg], got 180.5" in p.stderr,
+                  f"threshold 180.5: {p.stderr.strip()}")
 
 
 def case_bad_file(args):
