@@ -245,6 +245,9 @@ CampaignSpec read_root(const std::string& source, const toml::table& root) {
         for (Metric x : kAllMetrics) names += (names.empty() ? "" : ", ") + std::string(metric_name(x));
         c.fail(e.source(), "campaign.metrics", "unknown metric (known: " + names + ")");
       }
+      if (wanted[static_cast<std::size_t>(*metric)]) {
+        c.fail(e.source(), "campaign.metrics", "'" + std::string(metric_name(*metric)) + "' is listed twice");
+      }
       wanted[static_cast<std::size_t>(*metric)] = true;
     }
   } else {
