@@ -2,14 +2,13 @@
 #include "campaign/campaign_spec.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
 #include <sstream>
 
 #include <toml++/toml.h>
 
+#include "number_text.hpp"
 #include "scenario/text_file.hpp"
 
 namespace attsim::campaign {
@@ -27,15 +26,7 @@ std::string where(const std::string& source, const toml::source_region& r) {
   return s.str();
 }
 
-/// The shortest text that reads back to x.
-std::string number_text(double x) {
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-    if (std::strtod(buf, nullptr) == x) break;
-  }
-  return buf;
-}
+using host::number_text;
 
 /// One table of the campaign file: unknown keys refused on entry, typed getters afterwards.
 class Table {

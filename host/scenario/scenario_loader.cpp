@@ -28,6 +28,7 @@
 #include "scenario/run_limits.hpp"
 #include "scenario/scenario_table.hpp"
 #include "scenario/text_file.hpp"
+#include "number_text.hpp"
 #include "status_message.hpp"
 #include "utc_epoch.hpp"
 
@@ -63,12 +64,7 @@ const char* type_name(toml::node_type t) {
   }
 }
 
-std::string format_number(double x) {
-  std::ostringstream s;
-  s.precision(17);
-  s << x;
-  return s.str();
-}
+std::string format_number(double x) { return number_text(x); }
 
 /// Builds messages with positions, and remembers where each key was read for later messages.
 class Context {
