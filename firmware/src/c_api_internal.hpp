@@ -11,8 +11,10 @@
 
 #include "attsim/attsim.h"
 #include "attsim/core/assert.hpp"
-#include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator.hpp"
+#if defined(ATTSIM_C_API_CLOSED_LOOP)
+#include "attsim/sim/closed_loop_models.hpp"
+#endif
 
 namespace attsim::c_api {
 

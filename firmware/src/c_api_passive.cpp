@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <new>
 
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "c_api_internal.hpp"
 
 namespace {

@@ -22,6 +22,7 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "attsim/sim/param_list.h"
 #include "scenario/params_cast.hpp"

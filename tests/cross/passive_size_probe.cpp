@@ -1,6 +1,7 @@
 // passive_size_probe.cpp — sizeof the passive-magnetic simulator of the C API and its parts, read off the
 // target's object file like simulator_size_probe.cpp. Compiled for the target only; never linked.
 #include "attsim/attsim.h"
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 
 #ifndef ATTSIM_PROBE_SCALAR

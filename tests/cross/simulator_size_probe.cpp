@@ -1,6 +1,7 @@
 // simulator_size_probe.cpp — one object of each part of attsim::Simulator<T>, so that the size of a
 // simulator instance and its breakdown can be read off the target's object file (`nm -S`: a symbol's
 // size is sizeof its type). Compiled for the target only; never linked into an image.
+#include "attsim/sim/closed_loop_models.hpp"
 #include "attsim/sim/simulator.hpp"
 
 #ifndef ATTSIM_PROBE_SCALAR

@@ -5,4 +5,5 @@
 #include "attsim/core/types.hpp"
 #include "attsim/math/angles.hpp"
 #include "attsim/math/quaternion.hpp"
+#include "attsim/sim/model_sets.hpp"
 #include "attsim/sim/simulator.hpp"

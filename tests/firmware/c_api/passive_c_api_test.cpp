@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "attsim/attsim.h"
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 
 #include "CppUTest/TestHarness.h"

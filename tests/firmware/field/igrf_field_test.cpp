@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "attsim/field/igrf_field.hpp"
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "support/random_attitude.hpp"
 

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 
+#include "attsim/sim/closed_loop_models.hpp"
 #include "attsim/sim/simulator.hpp"
 
 #include "CppUTest/TestHarness.h"

@@ -14,6 +14,7 @@
 // rods and eddy currents dissipate.)
 #include <cmath>
 
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "support/held_field.hpp"
 #include "support/hysteresis_loop.hpp"

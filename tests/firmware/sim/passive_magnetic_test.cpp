@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "support/held_field.hpp"
 #include "support/hysteresis_loop.hpp"

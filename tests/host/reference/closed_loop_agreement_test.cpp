@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "attsim/sim/closed_loop_models.hpp"
 #include "attsim/sim/simulator.hpp"
 #include "cli/attitude_error.hpp"
 #include "reference/reference_propagator.hpp"

@@ -17,7 +17,7 @@
 // The direction cosines divide by |q|², so no result depends on the stored |q| itself.
 // q_OB() reads the quaternion out normalised.
 //
-// Simulator<T, Models> runs any model set (dynamics/model_set.hpp, sim/model_sets.hpp): init(p, extra...)
+// Simulator<T, Models> runs any model set (dynamics/model_set.hpp, sim/model_sets.hpp names three): init(p, extra...)
 // takes the standard torques from p and each further model from `extra` (matched by type; a model of the
 // set given by neither is default-constructed, i.e. off). Models with state are integrated by the same
 // RK4 step; after each step their states are brought back into their domains (held_mask() tells which
@@ -39,11 +39,14 @@
 #include "attsim/integrators/compensated_unit_norm.hpp"
 #include "attsim/integrators/rk4.hpp"
 #include "attsim/math/angles.hpp"
-#include "attsim/sim/model_sets.hpp"
+#include "attsim/sim/standard_models.hpp"
 #include "attsim/sim/simulator_params.hpp"
 #include "attsim/sim/tick_clock.hpp"
 
 namespace attsim {
+
+template <typename T> struct CommandedDipole;  // the default inputs of set_command_* (sim/closed_loop_models.hpp)
+template <typename T> struct CommandedTorque;
 
 /// Each model's body-axis torque at the current state [N m], indexed as the set (Set::index_of<M>()).
 template <typename Set> struct TorqueTelemetry {
