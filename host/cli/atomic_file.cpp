@@ -53,7 +53,12 @@ std::string follow_links(const std::string& path) {
     if (n < 0) return p;
     const std::string t(target, static_cast<std::size_t>(n));
     const std::size_t slash = p.find_last_of('/');
-    p = t.front() == '/' || slash == std::string::npos ? t : p.substr(0, slash + 1) + t;
+    if ((!t.empty() && t.front() == '/') || slash == std::string::npos) {
+      p = t;
+    } else {
+      p.resize(slash + 1);
+      p += t;
+    }
   }
   return p;
 }

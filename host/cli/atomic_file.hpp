@@ -23,9 +23,9 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
-  /// Creates the temporary for `path` (or opens a device or pipe there); false (with error() set) when
+  /// Creates the temporary for `target` (or opens a device or pipe there); false (with error() set) when
   /// that is impossible.
-  bool open(const std::string& path);
+  bool open(const std::string& target);
 
   /// The stream to write to (valid between open() and commit()).
   std::FILE* stream() const noexcept { return f_; }
