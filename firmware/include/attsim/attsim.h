@@ -81,9 +81,13 @@ const char* attsim_status_name(attsim_status s);
   attsim_status attsim_init_##S(attsim_sim_##S* sim, const attsim_params_##S* p);                     \
   /* Advances n steps (all or nothing); on error the state is unchanged. */                           \
   attsim_status attsim_step_##S(attsim_sim_##S* sim, uint32_t n);                                     \
+  /* q_OB (w, x, y, z), body to orbital axes, read out normalised. */                                 \
   attsim_status attsim_get_quaternion_##S(const attsim_sim_##S* sim, T q_OB[4]);                      \
+  /* omega_BN_B [rad/s], the absolute rate in body axes. */                                           \
   attsim_status attsim_get_rate_##S(const attsim_sim_##S* sim, T omega_BN_B[3]);                      \
+  /* (pitch, yaw, roll) [rad]: C_OB = R_Y(pitch) R_Z(yaw) R_X(roll) (docs/model.md). */               \
   attsim_status attsim_get_angles_##S(const attsim_sim_##S* sim, T angles[3]);                        \
+  /* t [s] = t0 + steps taken x dt (the parameters' t0 and dt). */                                    \
   attsim_status attsim_get_time_##S(const attsim_sim_##S* sim, T* t);                                 \
   /* Jacobi integral [J]; ATTSIM_ENERGY_UNDEFINED on an inclined orbit with magnetic torques or while \
      a command is nonzero,                                                                            \
@@ -148,8 +152,11 @@ ATTSIM_DECLARE_C_API(d, double, 80)
   } attsim_passive_torques_##S;                                                                       \
   /* The standard defaults, rods and eddy currents off (rod axes x, eddy tensor zero). */             \
   attsim_status attsim_passive_params_default_##S(attsim_passive_params_##S* p);                      \
+  /* Validates p (rods and eddy tensor included) and initialises sim; on error sim is left as it was. */\
   attsim_status attsim_passive_init_##S(attsim_passive_sim_##S* sim, const attsim_passive_params_##S* p); \
+  /* Advances n steps (all or nothing); on error the state is unchanged. */                           \
   attsim_status attsim_passive_step_##S(attsim_passive_sim_##S* sim, uint32_t n);                     \
+  /* As the standard read-outs: q_OB, omega_BN_B [rad/s], (pitch, yaw, roll) [rad], t [s]. */         \
   attsim_status attsim_passive_get_quaternion_##S(const attsim_passive_sim_##S* sim, T q_OB[4]);      \
   attsim_status attsim_passive_get_rate_##S(const attsim_passive_sim_##S* sim, T omega_BN_B[3]);      \
   attsim_status attsim_passive_get_angles_##S(const attsim_passive_sim_##S* sim, T angles[3]);        \
