@@ -14,6 +14,7 @@
 
 namespace attsim {
 
+/// A magnetorquer dipole commanded by flight software, held between steps (an input, not conservative).
 template <typename T> struct CommandedDipole {
   bool enabled = false;                   //!< a nonzero command is held
   Vec3<T> m_B = Vec3<T>::Zero();          //!< [A m^2] commanded dipole, body axes
@@ -21,8 +22,10 @@ template <typename T> struct CommandedDipole {
   static constexpr bool magnetic = true;       //!< reads the stage's field
   static constexpr bool conservative = false;  //!< the command is an input, not a potential
 
+  /// m_B × B_B [N m], body axes, with the stage's field.
   Vec3<T> torque(const TorqueContext<T>& c) const noexcept { return m_B.cross(c.B_B); }
 
+  /// non_finite_parameter unless m_B is finite.
   Status validate() const noexcept { return all_finite(m_B) ? Status::ok : Status::non_finite_parameter; }
 
   /// Holds the command m [A m^2] (on when nonzero); non_finite_parameter and no change when it is not

@@ -13,6 +13,7 @@
 
 namespace attsim {
 
+/// An external body torque commanded by flight software (a wheel, a thruster), held between steps.
 template <typename T> struct CommandedTorque {
   bool enabled = false;                   //!< a nonzero command is held
   Vec3<T> tau_B = Vec3<T>::Zero();        //!< [N m] commanded torque, body axes
@@ -20,8 +21,10 @@ template <typename T> struct CommandedTorque {
   static constexpr bool magnetic = false;      //!< reads nothing of the context
   static constexpr bool conservative = false;  //!< an input, not a potential
 
+  /// tau_B [N m], body axes, whatever the stage.
   Vec3<T> torque(const TorqueContext<T>&) const noexcept { return tau_B; }
 
+  /// non_finite_parameter unless tau_B is finite.
   Status validate() const noexcept { return all_finite(tau_B) ? Status::ok : Status::non_finite_parameter; }
 
   /// Holds the command tau [N m] (on when nonzero); non_finite_parameter and no change when it is not

@@ -18,6 +18,7 @@
 
 namespace attsim {
 
+/// Eddy currents in conducting structure: τ = B_B × (M dB_B/dt) (stateless, dissipative).
 template <typename T> struct EddyCurrentDamping {
   bool enabled = false;          //!< include this torque
   Mat3<T> M = Mat3<T>::Zero();   //!< [S m^4] damping tensor, body axes, symmetric positive semi-definite
@@ -34,6 +35,8 @@ template <typename T> struct EddyCurrentDamping {
   /// Sets M = m I, m [S m^4] (enables nothing).
   void set_isotropic(T m) noexcept { M = m * Mat3<T>::Identity(); }
 
+  /// non_finite_parameter, asymmetric_eddy_tensor, indefinite_eddy_tensor (a principal minor below the
+  /// rounding slack), or ok.
   Status validate() const noexcept {
     detail::link_passive_status_names();  // this program reports the tensor's statuses by name
     if (!all_finite(M)) return Status::non_finite_parameter;

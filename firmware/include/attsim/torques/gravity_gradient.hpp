@@ -9,9 +9,11 @@
 
 namespace attsim {
 
+/// The gravity-gradient torque of a circular orbit (stateless, conservative; the body's J from the context).
 template <typename T> struct GravityGradient {
   bool enabled = true;  //!< include this torque
 
+  /// 3 ω0² Ẑ_B × (J Ẑ_B) [N m], body axes, in Euler's component form.
   Vec3<T> torque(const TorqueContext<T>& c) const noexcept {
     const Vec3<T>& z = c.Z_B;
     const T k = T(3) * c.omega0 * c.omega0;
@@ -20,6 +22,7 @@ template <typename T> struct GravityGradient {
                    k * (c.inertia(1) - c.inertia(0)) * z(0) * z(1));
   }
 
+  /// (3/2) ω0² Ẑ_Bᵀ J Ẑ_B [J], its term of the Jacobi integral.
   T potential(const TorqueContext<T>& c) const noexcept {
     const Vec3<T>& z = c.Z_B;
     return T(1.5) * c.omega0 * c.omega0 *
@@ -29,6 +32,8 @@ template <typename T> struct GravityGradient {
   static constexpr bool magnetic = false;  //!< does not depend on the field
 
   static constexpr bool conservative = true;  //!< derives from potential()
+
+  /// Always ok: the model has no parameters of its own (the inertia is validated with the body).
   Status validate() const noexcept { return Status::ok; }
 };
 

@@ -13,7 +13,8 @@
 // H_rev = H + sgn(Ḣ) H_c, so
 //   dB/dt = (2 p B_s/π)/(4 H_c²) · (H_rev cos u − sin u/p)² · Ḣ,
 // with sin u and cos u from polynomials in u² (math/quarter_wave.hpp): no division and no library call per
-// stage; a stage that overshoots B_s is evaluated at ±B_s (bounded rate and moment). Near |B| = B_s the term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
+// stage; a stage that overshoots B_s is evaluated at ±B_s (bounded rate and moment). Near |B| = B_s the
+// term sin u/p dominates, so the absolute error of cos u there costs no accuracy. The
 // ODE is stiff near a limb (attraction rate ≈ |Ḣ|/H_c): the step must keep |ΔH| per step well below
 // H_c (max_step_ratio()).
 // B stays strictly inside (−B_s, B_s): after each step constrain() holds it at ±(1 − 4ε) B_s and says so.
@@ -241,6 +242,8 @@ template <typename T, int Capacity = default_rod_capacity> struct HysteresisRods
     return worst;
   }
 
+  /// too_many_rods, the first rod's problem (HysteresisRod::validate), non_finite_parameter when the rods'
+  /// total volume overflows the moment coefficient, or ok.
   Status validate() const noexcept {
     detail::link_passive_status_names();  // this program reports the rods' statuses by name
     if (count < 0 || count > Capacity) return Status::too_many_rods;

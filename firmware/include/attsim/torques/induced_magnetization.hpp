@@ -17,6 +17,7 @@
 
 namespace attsim {
 
+/// Magnetization induced in soft-magnetic material, m = K B_B (stateless, conservative).
 template <typename T> struct InducedMagnetization {
   bool enabled = false;             //!< include this torque
   Mat3<T> K = Mat3<T>::Zero();      //!< [A m^2 / T] susceptibility tensor, body axes, symmetric
@@ -26,12 +27,14 @@ template <typename T> struct InducedMagnetization {
     return mat3_times(K, c.B_B).cross(c.B_B);
   }
 
+  /// −½ B_Bᵀ K B_B [J], its term of the Jacobi integral.
   T potential(const TorqueContext<T>& c) const noexcept { return T(-0.5) * c.B_B.dot(K * c.B_B); }
 
   static constexpr bool magnetic = true;  //!< depends on the field
 
   static constexpr bool conservative = true;  //!< derives from potential()
 
+  /// non_finite_parameter, asymmetric_susceptibility (K not symmetric to 64 ε of its largest entry), or ok.
   Status validate() const noexcept {
     if (!all_finite(K)) return Status::non_finite_parameter;
     const T scale = K.cwiseAbs().maxCoeff();
