@@ -1,6 +1,7 @@
 // igrf_test.cpp — the IGRF-14 model against the definition, the field's identities and the data file.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -232,8 +233,8 @@ TEST(Igrf, ACoefficientOutsideTheModelOrNotFiniteIsRefusedAndChangesNothing) {
   const double g10 = f.g_nT(1, 0), g11 = f.g_nT(1, 1);
   const int bad_index[][2] = {{0, 0}, {3, 0}, {1, 2}, {2, -1}, {-1, 0}};
   for (const auto& nm : bad_index) CHECK(!f.set_coefficient(nm[0], nm[1], 1.0, 1.0));
-  CHECK(!f.set_coefficient(1, 0, NAN, 0.0));
-  CHECK(!f.set_coefficient(1, 1, 0.0, INFINITY));
+  CHECK(!f.set_coefficient(1, 0, std::numeric_limits<double>::quiet_NaN(), 0.0));
+  CHECK(!f.set_coefficient(1, 1, 0.0, std::numeric_limits<double>::infinity()));
   CHECK(f.earth_fixed(p) == before);
   DOUBLES_EQUAL(g10, f.g_nT(1, 0), 0.0);
   DOUBLES_EQUAL(g11, f.g_nT(1, 1), 0.0);

@@ -72,7 +72,8 @@ constexpr long double kPiL = 3.141592653589793238462643383279502884L;
 
 // p = tan(π B_r/(2 B_s))/H_c [m/A] and u = π B/(2 B_s), in long double with the library's tan.
 template <typename T> long double paper_shape(const HysteresisRod<T>& r) {
-  const long double Br = r.remanence, Bs = r.saturation, Hc = r.coercivity;
+  const long double Br = static_cast<long double>(r.remanence), Bs = static_cast<long double>(r.saturation),
+                    Hc = static_cast<long double>(r.coercivity);
   return std::tan(kPiL * Br / (2 * Bs)) / Hc;
 }
 template <typename T> long double paper_angle(const HysteresisRod<T>& r, T B) {
@@ -82,7 +83,8 @@ template <typename T> long double paper_angle(const HysteresisRod<T>& r, T B) {
 // The state equation as the paper writes it (Gerhardt & Palo 2010, eqs. 20–21), in long double with the
 // library's tan and cos: dB/dt = (2 p B_s/π) cos²u ((H − H_opp)/(2 H_c))² Ḣ, H_opp = tan(u)/p − sgn(Ḣ) H_c.
 template <typename T> long double paper_flux_rate(const HysteresisRod<T>& r, T B, T H, T H_dot) {
-  const long double Bs = r.saturation, Hc = r.coercivity, p = paper_shape(r), u = paper_angle(r, B);
+  const long double Bs = static_cast<long double>(r.saturation), Hc = static_cast<long double>(r.coercivity);
+  const long double p = paper_shape(r), u = paper_angle(r, B);
   const long double H_opp = std::tan(u) / p - (H_dot > T(0) ? Hc : -Hc);
   const long double bracket = (static_cast<long double>(H) - H_opp) / (2 * Hc);
   const long double c = std::cos(u);
