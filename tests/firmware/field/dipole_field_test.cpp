@@ -68,8 +68,8 @@ TEST(DipoleField, ArgumentOfLatitudeIsReducedWithoutLosingAccuracy) {
       const Vec3<double> a = f.orbital(u), b = f.orbital(u_wound);
       DOUBLES_EQUAL(0.0, (a - b).norm() / a.norm(), 4e-16 * (1.0 + std::fabs(u_wound)));
     }
-    DOUBLES_EQUAL(u, attsim::DipoleField<double>::reduce_angle(u + 3.0 * 2.0 * M_PI), 1e-14);
+    DOUBLES_EQUAL(u, attsim::reduce_angle(u + 3.0 * 2.0 * M_PI), 1e-14);
     const float uf = static_cast<float>(u);
-    DOUBLES_EQUAL(static_cast<double>(uf), static_cast<double>(attsim::DipoleField<float>::reduce_angle(uf + 6.0f * 6.2831853f)), 1e-5);
+    DOUBLES_EQUAL(static_cast<double>(uf), static_cast<double>(attsim::reduce_angle(uf + 6.0f * 6.2831853f)), 1e-5);
   }
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "attsim/field/dipole_field.hpp"
 #include "attsim/field/igrf_field.hpp"
 #include "attsim/sim/passive_magnetic_models.hpp"
 #include "attsim/sim/simulator.hpp"

@@ -12,6 +12,7 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
+#include "attsim/math/angle_reduction.hpp"
 #include "attsim/orbit/circular_orbit.hpp"
 
 namespace attsim {
@@ -78,14 +79,6 @@ template <typename T> class DipoleField {
     B_O = Vec3<T>(b * c, b0_ * cos_i_, T(-2) * b * s);
     const T bw = b * omega0;
     dB_O_dt = Vec3<T>(-bw * s, T(0), T(-2) * bw * c);
-  }
-
-  /// u − 2πk in [−π, π] for the nearest whole k, so sin and cos never take the long-argument path
-  /// (slower, and on newlib a deeper stack) however long the mission. 2π is split Cody–Waite style into
-  /// 6.28125 (exact, 8 significant bits, so k·6.28125 is exact for |k| < 2^16 in float) and the rest.
-  static T reduce_angle(T u) noexcept {
-    const T k = std::floor(u * Constants<T>::inv_two_pi + T(0.5));  // a product, not u / 2π: k is rounded
-    return (u - k * T(6.28125)) - k * T(1.9353071795864769253e-3);
   }
 
   /// True when the field does not rotate in O (i = 0 or 180°): the Jacobi integral then exists.

@@ -34,9 +34,9 @@
 #include "attsim/core/finite.hpp"
 #include "attsim/core/status.hpp"
 #include "attsim/core/types.hpp"
-#include "attsim/field/dipole_field.hpp"
 #include "attsim/field/earth_rotation.hpp"
 #include "attsim/field/igrf.hpp"
+#include "attsim/math/angle_reduction.hpp"
 #include "attsim/orbit/circular_orbit.hpp"
 
 namespace attsim {
@@ -91,7 +91,7 @@ template <typename T, int N = 13> class IgrfField {
   /// B_O [T] at argument of latitude u [rad] and time t [s].
   Vec3<T> orbital(T u, T t) const noexcept {
     if (u == memo_.u && t == memo_.t) return memo_.B_O;
-    const T v = DipoleField<T>::reduce_angle(u), l = earth_angle(t);
+    const T v = reduce_angle(u), l = earth_angle(t);
     memo_ = Memo{u, t, at(std::cos(v), std::sin(v), std::cos(l), std::sin(l)), Vec3<T>::Zero(), false};
     return memo_.B_O;
   }
@@ -104,7 +104,7 @@ template <typename T, int N = 13> class IgrfField {
       dB_O_dt = memo_.dB_O_dt;
       return;
     }
-    const T v = DipoleField<T>::reduce_angle(u), l = earth_angle(t);
+    const T v = reduce_angle(u), l = earth_angle(t);
     const T cu = std::cos(v), su = std::sin(v), cl = std::cos(l), sl = std::sin(l);
     B_O = at(cu, su, cl, sl);
     const Vec3<T> ahead = at(cu * cos_du_ - su * sin_du_, su * cos_du_ + cu * sin_du_,
@@ -116,11 +116,11 @@ template <typename T, int N = 13> class IgrfField {
   }
 
   /// λ = θ − Ω [rad] at t [s], reduced to [−π, π].
-  T earth_angle(T t) const noexcept { return DipoleField<T>::reduce_angle(lambda0_ + earth_rotation_rate<T> * t); }
+  T earth_angle(T t) const noexcept { return reduce_angle(lambda0_ + earth_rotation_rate<T> * t); }
 
   /// Satellite position r_E [m], Earth-fixed, at u [rad] and t [s] (what the field is evaluated at).
   Vec3<T> position_earth_fixed(T u, T t) const noexcept {
-    const T v = DipoleField<T>::reduce_angle(u), l = earth_angle(t);
+    const T v = reduce_angle(u), l = earth_angle(t);
     return radius_ * to_earth(std::cos(v), std::sin(v), std::cos(l), std::sin(l));
   }
 
