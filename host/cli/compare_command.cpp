@@ -3,8 +3,8 @@
 // The firmware RK4 in double and in float against the reference over the scenario, and the float
 // floor (the float right-hand side with a long double state and update: how far float can get): a
 // table (or one JSON object) of the error figures, out/compare.csv (errors vs time) and out/compare.png.
-// Exit status 2 when the double run's max attitude error exceeds --tolerance, 1 on bad input or a failed
-// run, 130/143 on SIGINT/SIGTERM. Each file is written whole through a temporary of its own, so runs at
+// Exit status 2 when the double run's max attitude error exceeds --tolerance, 1 on a bad scenario or a
+// failed run (a command line the parser refuses gets the parser's own code, 100 or more), 130/143 on SIGINT/SIGTERM. Each file is written whole through a temporary of its own, so runs at
 // once into one --out-dir each leave complete files (the last to finish wins, file by file); give each
 // its own.
 #include "cli/compare_command.hpp"

@@ -10,6 +10,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -158,21 +159,35 @@ void add_verbs(CLI::App& app) {
   });
 }
 
+/// The one line a command line CLI11 refused gets: the verb it was for and where that verb's options are
+/// listed, or the unknown verb itself.
+std::string parse_failure(const CLI::App& app, int argc, char** argv, const CLI::ParseError& e) {
+  const std::vector<CLI::App*> verbs = app.get_subcommands();  // the verb that was recognised, if any
+  if (!verbs.empty()) {
+    const std::string verb = verbs.front()->get_name();
+    return "attsim " + verb + ": " + e.what() + " (attsim " + verb + " --help lists its options)\n";
+  }
+  if (argc > 1 && argv[1][0] != '-')
+    return std::string("attsim: unknown verb '") + argv[1] + "' (attsim --help lists the verbs)\n";
+  return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
+}
+
 /// Sets the verbs up and runs the one the command line names; the process's exit status.
 int run(int argc, char** argv) {
   CLI::App app{"attsim — attitude simulation harness: firmware RK4 runs, reference comparisons, convergence"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("attsim ") + host::version() + " (git " + host::git_revision() + ")",
                        "Print the version and the git revision built, and exit");
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return std::string("attsim: ") + e.what() + " (attsim --help lists the verbs)\n";
-  });
   add_verbs(app);
   int status = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    status = app.exit(e);  // also --help and --version, which print and succeed
+    if (e.get_exit_code() != static_cast<int>(CLI::ExitCodes::Success)) {
+      std::fputs(parse_failure(app, argc, argv, e).c_str(), stderr);
+      return e.get_exit_code();
+    }
+    status = app.exit(e);  // --help and --version, which print and succeed
   } catch (const VerbExit& e) {
     return e.exit_code;
   } catch (const std::exception& e) {

@@ -40,7 +40,11 @@ attsim_cli_case(rejects_missing_file ARGS simulate /nonexistent/scenario.toml -o
   OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=/nonexistent/scenario\\.toml" -DONE_LINE_STDERR=ON
           -DABSENT=${work}/missing/out.csv -DCLEAN_DIR=${work}/missing)
 attsim_cli_case(rejects_unknown_verb ARGS frobnicate
-  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON)
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON "-DSTDERR_MATCH=^attsim: unknown verb 'frobnicate'")
+# A verb's bad option: the message names the verb and points at its own --help.
+attsim_cli_case(rejects_a_verbs_bad_option ARGS simulate --bogus
+  OPTIONS -DEXPECT_EXIT=nonzero -DONE_LINE_STDERR=ON
+          "-DSTDERR_MATCH=^attsim simulate: .*--bogus.*\\(attsim simulate --help lists its options\\)")
 
 # The printed default loads back and prints identically.
 attsim_cli_case(print_default ARGS scenario --print-default
