@@ -51,10 +51,13 @@ attsim_cli_case(print_default ARGS scenario --print-default
   OPTIONS -DSTDOUT_FILE=${work}/default.toml "-DSTDOUT_MATCH=\\[satellite\\]")
 attsim_cli_case(print_default_loads_back ARGS scenario --check ${work}/default.toml
   OPTIONS -DSTDOUT_FILE=${work}/default_again.toml)
-set_tests_properties(host_cli_print_default_loads_back PROPERTIES DEPENDS host_cli_print_default)
+set_tests_properties(host_cli_print_default PROPERTIES FIXTURES_SETUP host_cli_print_default_file)
+set_tests_properties(host_cli_print_default_loads_back PROPERTIES
+  FIXTURES_REQUIRED host_cli_print_default_file FIXTURES_SETUP host_cli_print_default_loads_back_file)
 add_test(NAME host_cli_print_default_identical
          COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/default.toml ${work}/default_again.toml)
-set_tests_properties(host_cli_print_default_identical PROPERTIES DEPENDS host_cli_print_default_loads_back)
+set_tests_properties(host_cli_print_default_identical PROPERTIES
+  FIXTURES_REQUIRED "host_cli_print_default_file;host_cli_print_default_loads_back_file")
 
 # simulate: contract 2's header and one row per report time (600 s / 10 s + 1).
 attsim_cli_case(simulate_csv ARGS simulate ${CMAKE_CURRENT_SOURCE_DIR}/short.toml -o ${work}/simulate/run.csv
@@ -175,10 +178,13 @@ attsim_cli_case(print_rods ARGS scenario --check ${PROJECT_SOURCE_DIR}/host/exam
   OPTIONS -DSTDOUT_FILE=${work}/csswe.toml "-DSTDOUT_MATCH=\\[\\[torques\\.hysteresis_rod\\]\\]")
 attsim_cli_case(print_rods_loads_back ARGS scenario --check ${work}/csswe.toml
   OPTIONS -DSTDOUT_FILE=${work}/csswe_again.toml)
-set_tests_properties(host_cli_print_rods_loads_back PROPERTIES DEPENDS host_cli_print_rods)
+set_tests_properties(host_cli_print_rods PROPERTIES FIXTURES_SETUP host_cli_print_rods_file)
+set_tests_properties(host_cli_print_rods_loads_back PROPERTIES
+  FIXTURES_REQUIRED host_cli_print_rods_file FIXTURES_SETUP host_cli_print_rods_loads_back_file)
 add_test(NAME host_cli_print_rods_identical
          COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/csswe.toml ${work}/csswe_again.toml)
-set_tests_properties(host_cli_print_rods_identical PROPERTIES DEPENDS host_cli_print_rods_loads_back)
+set_tests_properties(host_cli_print_rods_identical PROPERTIES
+  FIXTURES_REQUIRED "host_cli_print_rods_file;host_cli_print_rods_loads_back_file")
 # compare: the firmware's rods against the reference's. The rods' torque turns this body by about 1e-3 rad
 # in 600 s, so 1e-5 rad catches a wrong sign or factor; the double run measures 1.2e-6 rad at dt = 0.1 s.
 attsim_cli_case(compare_rods ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot
@@ -235,10 +241,13 @@ attsim_cli_case(igrf_scenario_prints ARGS scenario --check ${CMAKE_CURRENT_SOURC
   OPTIONS -DSTDOUT_FILE=${work}/igrf.toml "-DSTDOUT_MATCH=model = \"igrf\"[^\n]*\n.*epoch = \"2026-03-20T12:00:00Z\"")
 attsim_cli_case(igrf_scenario_loads_back ARGS scenario --check ${work}/igrf.toml
   OPTIONS -DSTDOUT_FILE=${work}/igrf_again.toml)
-set_tests_properties(host_cli_igrf_scenario_loads_back PROPERTIES DEPENDS host_cli_igrf_scenario_prints)
+set_tests_properties(host_cli_igrf_scenario_prints PROPERTIES FIXTURES_SETUP host_cli_igrf_scenario_prints_file)
+set_tests_properties(host_cli_igrf_scenario_loads_back PROPERTIES
+  FIXTURES_REQUIRED host_cli_igrf_scenario_prints_file FIXTURES_SETUP host_cli_igrf_scenario_loads_back_file)
 add_test(NAME host_cli_igrf_scenario_identical
          COMMAND ${CMAKE_COMMAND} -E compare_files ${work}/igrf.toml ${work}/igrf_again.toml)
-set_tests_properties(host_cli_igrf_scenario_identical PROPERTIES DEPENDS host_cli_igrf_scenario_loads_back)
+set_tests_properties(host_cli_igrf_scenario_identical PROPERTIES
+  FIXTURES_REQUIRED "host_cli_igrf_scenario_prints_file;host_cli_igrf_scenario_loads_back_file")
 attsim_cli_case(compare_igrf ARGS compare ${CMAKE_CURRENT_SOURCE_DIR}/igrf_short.toml --json --no-plot
   --out-dir ${work}/compare_igrf
   OPTIONS "-DSTDOUT_MATCH=\"pass\": true" -DCLEAN_DIR=${work}/compare_igrf)
