@@ -127,7 +127,7 @@ void run_compare(const CompareOptions& o) {
   }
   std::string csv, png, note;
   write_outputs(c, o, csv, png);
-  const bool plotted = o.plot && draw_plot("plot_compare.py", csv, png, note);
+  const bool plotted = draw_plot_if("compare", o.plot, "plot_compare.py", csv, png, note);
   fail_if_interrupted("compare", "written: " + csv + (plotted ? " and " + png : std::string(" (no plot)")));
   const bool pass = c.double_run.max_angle_error_rad <= o.tolerance;
   if (o.json) {

@@ -58,7 +58,7 @@ void run_converge(const ConvergeOptions& o) {
     }
   });
   std::string note;
-  const bool plotted = o.plot && draw_plot("plot_converge.py", csv, png, note);
+  const bool plotted = draw_plot_if("converge", o.plot, "plot_converge.py", csv, png, note);
   fail_if_interrupted("converge", "written: " + csv + (plotted ? " and " + png : std::string(" (no plot)")));
   if (o.json) {
     JsonObject j;

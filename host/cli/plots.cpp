@@ -79,4 +79,13 @@ bool draw_plot(const std::string& script, const std::string& csv, const std::str
   return false;
 }
 
+bool draw_plot_if(const std::string& verb, bool wanted, const std::string& script, const std::string& csv,
+                  const std::string& png, std::string& note) {
+  const bool drawn = wanted && draw_plot(script, csv, png, note);
+  std::error_code ec;
+  if (!drawn && std::filesystem::exists(png, ec))
+    std::fprintf(stderr, "attsim %s: %s is an earlier run's plot, not redrawn\n", verb.c_str(), png.c_str());
+  return drawn;
+}
+
 }  // namespace attsim::cli

@@ -15,4 +15,10 @@ namespace attsim::cli {
 /// waited for; the plot then counts as not drawn unless the script had finished it.
 bool draw_plot(const std::string& script, const std::string& csv, const std::string& png, std::string& note);
 
+/// draw_plot when `wanted`. When no plot is drawn and `png` exists, it is an earlier run's and no longer
+/// matches the CSV beside it: one line on stderr says so ("attsim VERB: PNG is an earlier run's plot, not
+/// redrawn"); the file is left as it is.
+bool draw_plot_if(const std::string& verb, bool wanted, const std::string& script, const std::string& csv,
+                  const std::string& png, std::string& note);
+
 }  // namespace attsim::cli

@@ -103,7 +103,7 @@ void run_settle(const SettleOptions& o) {
       std::fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", row.t, row.angle_deg, row.rate, row.rotation_deg);
   });
   std::string note;
-  const bool plotted = o.plot && draw_plot("plot_settle.py", csv, o.png, note);
+  const bool plotted = draw_plot_if("settle", o.plot, "plot_settle.py", csv, o.png, note);
   fail_if_interrupted("settle", "written: " + csv + (plotted ? " and " + o.png : std::string(" (no plot)")));
 
   if (o.json) {

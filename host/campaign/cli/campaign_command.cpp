@@ -284,13 +284,11 @@ void run_campaign(const CampaignOptions& o) {
     fail_if_interrupted(kVerb, counts + "; --resume runs the rest");
     fail(kVerb, "interrupted on another rank; " + counts + "; --resume runs the rest", kExitInterrupted);
   }
-  bool plotted = false;
-  if (!o.no_plot && !c.rows.empty()) {
-    std::string note;
-    const std::string csv = (fs::path(dir) / "summary.csv").string();
-    plotted = draw_plot("campaign_summary.py", csv, (fs::path(dir) / "summary.png").string(), note);
-    if (!plotted && interrupt_signal() == 0) std::fprintf(stderr, "attsim campaign: %s\n", note.c_str());
-  }
+  const bool wanted = !o.no_plot && !c.rows.empty();
+  std::string note;
+  const std::string csv = (fs::path(dir) / "summary.csv").string(), png = (fs::path(dir) / "summary.png").string();
+  const bool plotted = draw_plot_if(kVerb, wanted, "campaign_summary.py", csv, png, note);
+  if (wanted && !plotted && interrupt_signal() == 0) std::fprintf(stderr, "attsim campaign: %s\n", note.c_str());
   const std::string written = "; written: summary.csv, manifest.json";
   fail_if_interrupted(kVerb, counts + written + (plotted ? ", summary.png" : " (no plot)"));
   std::printf("attsim campaign: %s\n", counts.c_str());

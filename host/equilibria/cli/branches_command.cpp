@@ -70,7 +70,7 @@ void run_branches(const BranchesOptions& o) {
     if (b.paper_condition && !b.equilibrium.energy_minimum) printed_labels[c][side].insert(b.branch);
   }
   std::string note;
-  const bool plotted = o.plot && draw_plot("equilibria_branches.py", csv, png.string(), note);
+  const bool plotted = draw_plot_if("branches", o.plot, "equilibria_branches.py", csv, png.string(), note);
   fail_if_interrupted("branches", "written: " + csv + " (no plot)");
   std::printf("attsim branches: m = %g, %d values of n in [%g, %g], %.2f s\n", o.m, o.samples, bo.n_min, bo.n_max,
               seconds);

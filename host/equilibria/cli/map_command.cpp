@@ -60,7 +60,7 @@ void run_map(const MapOptions& o) {
     else if (std::fabs(r - 1.0) < 2 * cell || std::fabs(r - std::cbrt(9.0)) < 2 * cell) ++near;
   }
   std::string note;
-  const bool plotted = o.plot && draw_plot("equilibria_map.py", csv, o.png, note);
+  const bool plotted = draw_plot_if("map", o.plot, "equilibria_map.py", csv, o.png, note);
   fail_if_interrupted("map", "written: " + csv + " (no plot)");
   std::printf("attsim map: %d × %d cells, m in [%g, %g], n in [%g, %g], %.2f s\n", mo.m_cells, mo.n_cells, mo.m_min,
               mo.m_max, mo.n_min, mo.n_max, seconds);

@@ -213,6 +213,14 @@ attsim_cli_case(settle_refuses_too_many_reports ARGS settle ${CMAKE_CURRENT_SOUR
   --no-plot -q -o ${work}/settle_too_many/settle.png
   OPTIONS -DEXPECT_EXIT=nonzero "-DSTDERR_MATCH=run\\.output_every gives 4000000001 reports" -DONE_LINE_STDERR=ON
           -DABSENT=${work}/settle_too_many/settle.csv -DCLEAN_DIR=${work}/settle_too_many)
+# A plot not redrawn beside a new CSV is named as an earlier run's (the file is left as it is).
+add_test(NAME host_cli_settle_stale_plot_setup
+         COMMAND sh -c "mkdir -p '${work}/settle_stale' && : > '${work}/settle_stale/settle.png'")
+set_tests_properties(host_cli_settle_stale_plot_setup PROPERTIES FIXTURES_SETUP host_cli_settle_stale_plot)
+attsim_cli_case(settle_names_a_stale_plot ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --no-plot -q
+  -o ${work}/settle_stale/settle.png
+  OPTIONS "-DSTDERR_MATCH=settle\\.png is an earlier run's plot, not redrawn" -DONE_LINE_STDERR=ON)
+set_tests_properties(host_cli_settle_names_a_stale_plot PROPERTIES FIXTURES_REQUIRED host_cli_settle_stale_plot)
 attsim_cli_case(settle_not_settled ARGS settle ${CMAKE_CURRENT_SOURCE_DIR}/passive_short.toml --json --no-plot -q
   -o ${work}/unsettled/settle.png
   OPTIONS "-DSTDOUT_MATCH=\"settled\": false,[^}]*\"settle_time_s\": null,[^}]*\"max_angle_after_settle_deg\": null")
