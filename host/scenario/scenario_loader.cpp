@@ -65,8 +65,6 @@ const char* type_name(toml::node_type t) {
   }
 }
 
-std::string format_number(double x) { return number_text(x); }
-
 /// Builds messages with positions, and remembers where each key was read for later messages.
 class Context {
  public:
@@ -228,7 +226,7 @@ class TableReader {
     } else {
       ctx_.fail_at(n.source(), key, std::string("expected a number, got ") + type_name(n.type()));
     }
-    if (!std::isfinite(x)) ctx_.fail_at(n.source(), key, "must be finite, got " + format_number(x));
+    if (!std::isfinite(x)) ctx_.fail_at(n.source(), key, "must be finite, got " + number_text(x));
     return x;
   }
 
@@ -250,7 +248,7 @@ class TableReader {
       }
       v[i] = e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get();
       if (!std::isfinite(v[i])) {
-        ctx_.fail_at(e.source(), key, "element " + std::to_string(i) + " must be finite, got " + format_number(v[i]));
+        ctx_.fail_at(e.source(), key, "element " + std::to_string(i) + " must be finite, got " + number_text(v[i]));
       }
     }
     return v;
@@ -366,7 +364,7 @@ void read_field(Context& ctx, TableReader& root, Scenario& sc) {
     const double n = t.number("degree");
     if (!sc.field.is_igrf()) ctx.fail_key("field.degree", "only with model = \"igrf\" (the dipole has no degree)");
     if (!(n >= 1.0 && n <= kMaxIgrfDegree && n == std::floor(n)))
-      ctx.fail_key("field.degree", "expected a whole number 1 to 13, got " + format_number(n));
+      ctx.fail_key("field.degree", "expected a whole number 1 to 13, got " + number_text(n));
     sc.field.degree = static_cast<int>(n);
     sc.field.degree_given = true;
   }
@@ -410,7 +408,7 @@ void read_shell(Context& ctx, const toml::table& s, Scenario& sc) {
     sc.form.shell = ShellForm::permeability_volume_axis;
     sc.form.shell_relative_permeability = t.number("relative_permeability");
     sc.form.shell_volume = t.number("volume");
-    if (sc.form.shell_volume < 0.0) ctx.fail_key("torques.shell.volume", "must be >= 0 [m^3], got " + format_number(sc.form.shell_volume));
+    if (sc.form.shell_volume < 0.0) ctx.fail_key("torques.shell.volume", "must be >= 0 [m^3], got " + number_text(sc.form.shell_volume));
     k = (sc.form.shell_relative_permeability - 1.0) * sc.form.shell_volume / Constants<double>::vacuum_permeability;
   }
   sc.form.shell_axis = t.vector<3>("axis");
@@ -474,9 +472,8 @@ void read_rods(Context& ctx, TableReader& t, Scenario& sc) {
     const Status st = rod.validate();
     if (st != Status::ok) {
       const std::string key = rod_key_of(st, rod);
-      const toml::node* at = rt.get(key.substr(key.rfind('.') + 1));
-      ctx.fail_at(at ? at->source() : rt.source(), key,
-                  "rod " + std::to_string(i + 1) + ": " + status_message(st) + " (" + status_name(st) + ")");
+      ctx.fail_key_at(rod_position_key(static_cast<int>(i), key), key,
+                      "rod " + std::to_string(i + 1) + ": " + status_message(st) + " (" + status_name(st) + ")");
     }
   }
   rods.count = static_cast<int>(a->size());
@@ -498,7 +495,7 @@ void read_eddy(Context& ctx, TableReader& t, Scenario& sc) {
     sc.form.eddy = EddyForm::coefficient;
     sc.form.eddy_coefficient = r.number("coefficient");
     if (sc.form.eddy_coefficient < 0.0) {
-      ctx.fail_key(key, "must be >= 0 [S m^4], got " + format_number(sc.form.eddy_coefficient) + " (" +
+      ctx.fail_key(key, "must be >= 0 [S m^4], got " + number_text(sc.form.eddy_coefficient) + " (" +
                             status_name(Status::indefinite_eddy_tensor) + ")");
     }
     e.set_isotropic(sc.form.eddy_coefficient);
@@ -607,7 +604,7 @@ void check_field(const Context& ctx, const Scenario& sc) {
                                                     "(ISO 8601 UTC, e.g. \"2026-03-20T12:00:00Z\")");
   const Status st = sc.field.igrf.validate();
   if (st != Status::ok) {
-    ctx.fail_key("run.epoch", "decimal year " + format_number(sc.field.igrf.epoch) + ": " + status_message(st) + " (" +
+    ctx.fail_key("run.epoch", "decimal year " + number_text(sc.field.igrf.epoch) + ": " + status_message(st) + " (" +
                                   status_name(st) + ")");
   }
 }
@@ -640,11 +637,11 @@ void read_settle(Context& ctx, TableReader& root, Scenario& sc) {
   }
   s.threshold_deg = t.number_or("threshold_deg", 10.0);
   if (!(s.threshold_deg > 0.0 && s.threshold_deg <= 180.0))
-    ctx.fail_key("settle.threshold_deg", "must be in (0, 180] [deg], got " + format_number(s.threshold_deg));
+    ctx.fail_key("settle.threshold_deg", "must be in (0, 180] [deg], got " + number_text(s.threshold_deg));
   if (t.has("window")) {
     s.has_window = true;
     s.window_s = t.number("window");
-    if (!(s.window_s >= 0.0)) ctx.fail_key("settle.window", "must be >= 0 [s], got " + format_number(s.window_s));
+    if (!(s.window_s >= 0.0)) ctx.fail_key("settle.window", "must be >= 0 [s], got " + number_text(s.window_s));
   }
 }
 
@@ -660,8 +657,8 @@ void check_rod_step(const Context& ctx, const Scenario& sc) {
   if (ratio > kMaxRodStepRatio) {
     const double dt_max = sc.params.dt * kMaxRodStepRatio / ratio;
     ctx.fail_key("run.step", "cannot resolve the hysteresis rods at the initial rates: one step moves H by " +
-                                 format_number(ratio) + " H_c (at most " + format_number(kMaxRodStepRatio) +
-                                 "); use a step of at most " + format_number(dt_max) + " s");
+                                 number_text(ratio) + " H_c (at most " + number_text(kMaxRodStepRatio) +
+                                 "); use a step of at most " + number_text(dt_max) + " s");
   }
 }
 
@@ -670,21 +667,21 @@ std::uint64_t whole_ratio(const Context& ctx, double a, double b, Scalar scalar,
                           const std::string& what) {
   const double r = a / b;
   if (!(r <= static_cast<double>(max_run_steps(scalar)))) {
-    ctx.fail_key(key, what + " gives " + format_number(r) + " steps, more than a " + scalar_name(scalar) +
+    ctx.fail_key(key, what + " gives " + number_text(r) + " steps, more than a " + scalar_name(scalar) +
                           " run can take: " + run_limit_reason(scalar) + "; shorten run.duration or lengthen run.step");
   }
   const double n = std::round(r);
   if (!(n >= 1.0) || std::fabs(r - n) > kWholeSlack * n) {
-    ctx.fail_key(key, what + " is not a whole positive multiple (ratio " + format_number(r) + ")");
+    ctx.fail_key(key, what + " is not a whole positive multiple (ratio " + number_text(r) + ")");
   }
   return static_cast<std::uint64_t>(n);
 }
 
 void check_run(const Context& ctx, const Scenario& sc) {
   const double step = sc.params.dt;
-  if (!(sc.run.duration > 0.0)) ctx.fail_key("run.duration", "must be > 0 [s], got " + format_number(sc.run.duration));
+  if (!(sc.run.duration > 0.0)) ctx.fail_key("run.duration", "must be > 0 [s], got " + number_text(sc.run.duration));
   if (!(sc.run.output_every > 0.0)) {
-    ctx.fail_key("run.output_every", "must be > 0 [s], got " + format_number(sc.run.output_every));
+    ctx.fail_key("run.output_every", "must be > 0 [s], got " + number_text(sc.run.output_every));
   }
   whole_ratio(ctx, sc.run.output_every, step, sc.run.scalar, "run.output_every", "output_every / step");
   whole_ratio(ctx, sc.run.duration, step, sc.run.scalar, "run.duration", "duration / step");
